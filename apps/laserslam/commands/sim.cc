@@ -1,0 +1,105 @@
+// laserslam scenarios: the built-in simulated scenarios.
+// laserslam sim --scenario NAME --out DIR [--seed N]: run one and write its logs and truth.
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+
+#include "cli.h"
+#include "commands.h"
+#include "laserslam/io/atomic_file.h"
+#include "laserslam/io/options_yaml.h"
+#include "laserslam/sim/scenario_writer.h"
+#include "laserslam/sim/scenarios.h"
+
+namespace laserslam::cli {
+namespace {
+
+struct SimArguments {
+  std::string scenario;
+  std::string out;
+  std::uint64_t seed = 1;
+  std::string config_file;
+  std::vector<std::string> overrides;
+  bool quiet = false;
+  bool print_options = false;
+};
+
+// A --config file is either a plain options file or a scenario.yaml (its `options` section).
+void load_config(const std::string& path, ScenarioOptions& options) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(path, 0, "", "no such file");
+  } catch (const YAML::ParserException& error) {
+    throw InputError(path, static_cast<std::size_t>(error.mark.line + 1), "YAML", error.msg);
+  }
+  if (root.IsNull()) return;
+  if (root.IsMap() && root["options"]) {
+    if (root["scenario"] && root["scenario"].IsScalar() &&
+        root["scenario"].Scalar() != options.scenario) {
+      throw ConfigError("--config", path + " describes scenario '" + root["scenario"].Scalar() +
+                                        "', not '" + options.scenario + "'");
+    }
+    root = root["options"];
+  }
+  apply_options_yaml(root, options, path);
+}
+
+}  // namespace
+
+void add_scenarios_command(CLI::App& app) {
+  CLI::App* command = app.add_subcommand("scenarios", "List the built-in simulated scenarios");
+  command->callback([] {
+    for (const auto& s : scenario_list()) {
+      std::printf("%-22s %-7s %s\n", s.name.c_str(), s.platform.c_str(), s.description.c_str());
+    }
+  });
+}
+
+void add_sim_command(CLI::App& app) {
+  auto arguments = std::make_shared<SimArguments>();
+  CLI::App* command = app.add_subcommand(
+      "sim",
+      "Simulate a scenario: laser.log, imu.log, gps.log, truth.tum, markers.txt, scenario.yaml");
+  command
+      ->add_option("--scenario", arguments->scenario, "Scenario name (see 'laserslam scenarios')")
+      ->required();
+  command->add_option("--out", arguments->out, "Output folder")->required();
+  CLI::Option* seed =
+      command->add_option("--seed", arguments->seed, "Seed of every noise source (default 1)");
+  command
+      ->add_option("--config", arguments->config_file,
+                   "YAML options (or a scenario.yaml from an earlier run)")
+      ->check(CLI::ExistingFile);
+  command->add_option("--set", arguments->overrides,
+                      "Override one option, e.g. --set gps.horizontal_noise_m=0.05 (repeatable)");
+  command->add_flag("--quiet", arguments->quiet, "No progress output");
+  command->add_flag("--print-options", arguments->print_options,
+                    "Print the scenario's options as YAML and exit");
+  command->callback([arguments, seed] {
+    ScenarioOptions options = scenario_defaults(arguments->scenario);
+    if (!arguments->config_file.empty()) load_config(arguments->config_file, options);
+    for (const auto& assignment : arguments->overrides) set_option(options, assignment);
+    if (seed->count() > 0) options.seed = arguments->seed;
+    options.validate();
+    if (arguments->print_options) {
+      std::fputs(options_to_yaml(options).c_str(), stdout);
+      return;
+    }
+    ScenarioRun run = make_scenario(options);
+    prepare_output_directory(arguments->out);
+    ProgressReporter progress("simulating " + options.scenario, "scans", !arguments->quiet);
+    const ScenarioOutput output = write_scenario(run, arguments->out, progress.callback());
+    progress.finish();
+    if (!arguments->quiet) {
+      std::printf("%s (seed %llu): %lld scans, %.1f m in %.1f s simulated, written to %s\n",
+                  options.scenario.c_str(), static_cast<unsigned long long>(options.seed),
+                  static_cast<long long>(output.metrics.number("scans")),
+                  output.metrics.number("path_length_m"), output.metrics.number("duration_s"),
+                  arguments->out.c_str());
+    }
+  });
+}
+
+}  // namespace laserslam::cli

@@ -1,0 +1,122 @@
+#include "laserslam/sim/mower.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "laserslam/common/validate.h"
+#include "laserslam/geometry/angle.h"
+#include "laserslam/sim/path.h"
+
+namespace laserslam {
+
+void MowerOptions::validate() const {
+  require_positive(speed_mps, "speed_mps");
+  require(speed_mps <= 3.0, "speed_mps", "must be <= 3");
+  require_positive(turn_rate_deg_s, "turn_rate_deg_s");
+  require_positive(ramp_time_s, "ramp_time_s");
+  for (const double tilt : tilt_steps_deg) {
+    require(tilt > -90.0 && tilt < 90.0, "tilt_steps_deg",
+            "each tilt must be in (-90, 90) degrees");
+  }
+  require_positive(tilt_rate_deg_s, "tilt_rate_deg_s");
+  require_non_negative(settle_s, "settle_s");
+  require_non_negative(start_pause_s, "start_pause_s");
+}
+
+MowerMotion::MowerMotion(const std::vector<Eigen::Vector2d>& points, const MowerOptions& options,
+                         double scan_period_s, double start_time_s)
+    : options_(options), start_time_s_(start_time_s) {
+  options_.validate();
+  if (points.empty()) throw ConfigError("scan_points", "the mower needs at least one scan point");
+  const double turn_rate = deg_to_rad(options_.turn_rate_deg_s);
+  const double tilt_rate = deg_to_rad(options_.tilt_rate_deg_s);
+  double t = start_time_s_;
+  double heading = points.size() > 1
+                       ? std::atan2(points[1].y() - points[0].y(), points[1].x() - points[0].x())
+                       : 0.0;
+  const auto stand = [&](const Eigen::Vector2d& at, double duration) {
+    phases_.push_back({t, t + duration, at, at, heading, heading, 0.0});
+    t += duration;
+  };
+  stand(points.front(), options_.start_pause_s);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (i > 0) {
+      const Eigen::Vector2d from = points[i - 1];
+      const Eigen::Vector2d to = points[i];
+      const double length = (to - from).norm();
+      if (length > 1e-9) {
+        const double target = std::atan2(to.y() - from.y(), to.x() - from.x());
+        const double delta = normalize_angle(target - heading);
+        if (std::abs(delta) > 1e-9) {
+          const double duration = 1.5 * std::abs(delta) / turn_rate;
+          phases_.push_back({t, t + duration, from, from, heading, heading + delta, 0.0});
+          t += duration;
+          heading += delta;
+        }
+        const SpeedProfile profile(length, options_.speed_mps, options_.ramp_time_s);
+        phases_.push_back(
+            {t, t + profile.duration_s(), from, to, heading, heading, options_.speed_mps});
+        if (options_.scan_while_driving) {
+          for (double ts = t + scan_period_s; ts < t + profile.duration_s(); ts += scan_period_s) {
+            scans_.push_back({ts, 0.0, std::numeric_limits<std::size_t>::max()});
+          }
+        }
+        t += profile.duration_s();
+        path_length_m_ += length;
+      }
+    }
+    // At the scan point: settle, scan level, then each tilt step, then back to level.
+    const double arrival = t;
+    double tilt = 0.0;
+    t += options_.settle_s;
+    scans_.push_back({t, 0.0, i});
+    t += scan_period_s;
+    for (const double step_deg : options_.tilt_steps_deg) {
+      const double target = deg_to_rad(step_deg);
+      const double move = 1.5 * std::abs(target - tilt) / tilt_rate;
+      tilts_.push_back({t, t + move, tilt, target});
+      t += move + options_.settle_s;
+      tilt = target;
+      scans_.push_back({t, tilt, i});
+      t += scan_period_s;
+    }
+    if (tilt != 0.0) {
+      const double move = 1.5 * std::abs(tilt) / tilt_rate;
+      tilts_.push_back({t, t + move, tilt, 0.0});
+      t += move;
+    }
+    phases_.push_back({arrival, t, points[i], points[i], heading, heading, 0.0});
+  }
+  end_time_s_ = t;
+}
+
+Pose2 MowerMotion::planar_pose(double t) const {
+  const auto after = std::upper_bound(phases_.begin(), phases_.end(), t,
+                                      [](double time, const Phase& p) { return time < p.start_s; });
+  const Phase& p = after == phases_.begin() ? phases_.front() : *(after - 1);
+  const double duration = p.end_s - p.start_s;
+  const double local = std::clamp(t - p.start_s, 0.0, duration);
+  if (p.speed > 0.0) {
+    const double length = (p.to - p.from).norm();
+    const SpeedProfile profile(length, p.speed, options_.ramp_time_s);
+    const Eigen::Vector2d at = p.from + profile.distance(local) / length * (p.to - p.from);
+    return {at, p.heading0};
+  }
+  const double u = duration > 0.0 ? local / duration : 1.0;
+  return {p.from, p.heading0 + (p.heading1 - p.heading0) * smoothstep(u)};
+}
+
+Eigen::Isometry3d MowerMotion::base_pose(double t) const { return to_isometry(planar_pose(t)); }
+
+double MowerMotion::gimbal_tilt_rad(double t) const {
+  const auto after =
+      std::upper_bound(tilts_.begin(), tilts_.end(), t,
+                       [](double time, const TiltMove& m) { return time < m.start_s; });
+  if (after == tilts_.begin()) return 0.0;
+  const TiltMove& m = *(after - 1);
+  if (t >= m.end_s) return m.to_rad;
+  return m.from_rad + (m.to_rad - m.from_rad) * smoothstep((t - m.start_s) / (m.end_s - m.start_s));
+}
+
+}  // namespace laserslam
