@@ -5,13 +5,16 @@
 
 namespace laserslam {
 
-// A planar path through waypoints whose corners are rounded by circular arcs (tangent
-// continuous), parameterised by arc length: what a person or a vehicle actually walks or drives
-// when told to go through a sequence of points without stopping.
+// A planar path through waypoints whose corners are rounded, parameterised by arc length: what
+// a person or a vehicle actually walks or drives when told to go through a sequence of points
+// without stopping. In a corner the heading follows a smoothstep in arc length, so curvature
+// (and with it the turn rate and the centripetal acceleration an IMU feels) rises from zero and
+// falls back to zero instead of jumping as on a circular arc.
 class SmoothPath {
  public:
-  // Each corner's arc has radius corner_radius_m, or less where the adjacent segments are short.
-  SmoothPath(const std::vector<Eigen::Vector2d>& waypoints, double corner_radius_m);
+  // The tightest radius of curvature in a corner is min_turn_radius_m, or less where the
+  // adjacent segments are too short to fit the turn.
+  SmoothPath(const std::vector<Eigen::Vector2d>& waypoints, double min_turn_radius_m);
 
   double length_m() const { return length_m_; }
   Eigen::Vector2d position(double s_m) const;
@@ -25,11 +28,12 @@ class SmoothPath {
     double length;
     Eigen::Vector2d start;
     double heading0;
-    double radius;  // 0 for a straight line
-    double turn_sign;
-    Eigen::Vector2d center;
+    double turn;                           // total heading change; 0 for a straight line
+    std::vector<Eigen::Vector2d> samples;  // positions every length / (samples - 1) of a turn
   };
   const Piece& piece_at(double s) const;
+  static double turn_heading(const Piece& p, double local);
+  static Eigen::Vector2d integrate(const Piece& p, double from, double to);
 
   std::vector<Piece> pieces_;
   double length_m_ = 0.0;

@@ -26,6 +26,7 @@ RobotSimulation::RobotSimulation(std::shared_ptr<const RayCaster> world,
       odometry_(options.odometry, make_rng(options.seed, kOdometryStream), start_pose),
       drive_(options.drive, start_pose),
       collision_(world_->world(), options.drive.ground_clearance_m, options.drive.body_height_m),
+      start_time_s_(start_time_s),
       time_s_(start_time_s) {
   options_.validate();
   if (const auto object = collision_.collides(start_pose.translation(), options_.drive.radius_m)) {
@@ -72,7 +73,9 @@ RobotStep RobotSimulation::step(double speed_command_mps, double turn_rate_comma
       path_length_m_ += (drive_.pose().translation() - before.translation()).norm();
     }
   }
-  time_s_ += period;
+  // Counted, not summed, so that the clock does not drift over a long run.
+  ++cycles_;
+  time_s_ = start_time_s_ + static_cast<double>(cycles_) * period;
   return reading(collided, with);
 }
 

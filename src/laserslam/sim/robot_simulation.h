@@ -68,7 +68,9 @@ class RobotSimulation {
   OdometrySimulator odometry_;
   DifferentialDrive drive_;
   FootprintCollision collision_;
+  double start_time_s_;
   double time_s_;
+  std::size_t cycles_ = 0;
   std::size_t collisions_ = 0;
   double path_length_m_ = 0.0;
 };

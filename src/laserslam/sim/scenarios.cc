@@ -167,9 +167,9 @@ ScenarioOptions scenario_defaults(const std::string& name) {
   if (it->platform == "walker") {
     o = walker_defaults();
     if (name == "corridor-head-motion") {
-      o.walker.head_yaw_deg = 25.0;
-      o.walker.head_pitch_deg = 15.0;
-      o.walker.head_roll_deg = 12.0;
+      o.walker.head_yaw_deg = 30.0;
+      o.walker.head_pitch_deg = 20.0;
+      o.walker.head_roll_deg = 15.0;
       o.walker.head_motion_frequency_hz = 0.4;
     }
   } else if (it->platform == "mower") {

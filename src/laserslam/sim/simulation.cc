@@ -124,7 +124,10 @@ std::optional<Measurement> Simulation::next() {
   const double t_imu = imu_ ? stream_time(setup_.imu.rate_hz, next_imu_) : kNever;
   const double t_gps = gps_ ? stream_time(setup_.gps.rate_hz, next_gps_) : kNever;
   const double t = std::min({t_scan, t_odometry, t_imu, t_gps});
-  if (t == kNever) return std::nullopt;
+  if (t == kNever) {
+    last_time_s_ = end_time_s();
+    return std::nullopt;
+  }
   last_time_s_ = t;
   if (t == t_scan) {
     ++next_scan_;

@@ -37,7 +37,7 @@ void WalkerOptions::validate() const {
   require_non_negative(pause_s, "pause_s");
   require_in_range(look_around_deg, 0.0, 120.0, "look_around_deg");
   require_positive(turn_rate_deg_s, "turn_rate_deg_s");
-  require_non_negative(corner_radius_m, "corner_radius_m");
+  require_non_negative(turn_radius_m, "turn_radius_m");
   require_positive(ramp_time_s, "ramp_time_s");
   require_non_negative(start_pause_s, "start_pause_s");
   require_non_negative(end_pause_s, "end_pause_s");
@@ -79,7 +79,7 @@ WalkerMotion::WalkerMotion(const std::vector<WalkWaypoint>& route, const WalkerO
   double t = start_time_s_;
   double phase = 0.0;
   std::vector<SmoothPath> paths;
-  for (const auto& points : leg_points) paths.emplace_back(points, options_.corner_radius_m);
+  for (const auto& points : leg_points) paths.emplace_back(points, options_.turn_radius_m);
   const double turn_rate = deg_to_rad(options_.turn_rate_deg_s);
   const auto add_stand = [&](const Eigen::Vector2d& at, double from, double to, double pause,
                              bool look) {

@@ -34,7 +34,7 @@ struct WalkerOptions {
   bool look_around = false;            // sweep the head left and right during pauses
   double look_around_deg = 60.0;
   double turn_rate_deg_s = 90.0;  // turning on the spot
-  double corner_radius_m = 0.6;   // rounding of corners walked without stopping
+  double turn_radius_m = 0.6;     // tightest radius of curvature walking round a corner
   double ramp_time_s = 1.0;       // time to reach walking speed or to stop
   double start_pause_s = 2.0;     // standing still at the start (IMU alignment)
   double end_pause_s = 1.0;
@@ -59,7 +59,7 @@ struct WalkerOptions {
     v("look_around", look_around);
     v("look_around_deg", look_around_deg);
     v("turn_rate_deg_s", turn_rate_deg_s);
-    v("corner_radius_m", corner_radius_m);
+    v("turn_radius_m", turn_radius_m);
     v("ramp_time_s", ramp_time_s);
     v("start_pause_s", start_pause_s);
     v("end_pause_s", end_pause_s);

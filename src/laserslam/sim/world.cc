@@ -95,7 +95,6 @@ std::optional<std::string> footprint_problem(const std::vector<Eigen::Vector2d>&
       return "vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) + " coincide";
     }
   }
-  if (std::abs(polygon_area(footprint)) < 1e-12) return "polygon has zero area";
   // Every pair of non-adjacent edges must be disjoint (O(n²), footprints are small).
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
@@ -108,6 +107,7 @@ std::optional<std::string> footprint_problem(const std::vector<Eigen::Vector2d>&
       }
     }
   }
+  if (std::abs(polygon_area(footprint)) < 1e-12) return "polygon has zero area";
   return std::nullopt;
 }
 
