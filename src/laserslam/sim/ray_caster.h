@@ -29,8 +29,9 @@ struct RayHit {
 
 struct RayCasterOptions {
   // Edge length of the uniform grid cells that index the footprints. Small cells test fewer
-  // faces per cell but step through more cells; 0.5 m suits rooms and streets alike.
-  double cell_size_m = 0.5;
+  // faces per cell but step through more cells; 1 m is fastest for the built-in worlds (see
+  // bench/ray_cast_benchmark.cc); worlds of many tiny boxes (occupancy maps) may prefer less.
+  double cell_size_m = 1.0;
   // The grid is coarsened when it would need more cells than this (huge worlds).
   std::int64_t max_cells = 4'000'000;
 
