@@ -18,11 +18,18 @@ struct SimArguments {
   std::string scenario;
   std::string out;
   std::uint64_t seed = 1;
+  std::string laser;
   std::string config_file;
   std::vector<std::string> overrides;
   bool quiet = false;
   bool print_options = false;
 };
+
+std::string presets_text() {
+  std::string text;
+  for (const auto& name : laser_model_names()) text += (text.empty() ? "" : ", ") + name;
+  return text;
+}
 
 // A --config file is either a plain options file or a scenario.yaml (its `options` section).
 void load_config(const std::string& path, ScenarioOptions& options) {
@@ -68,6 +75,9 @@ void add_sim_command(CLI::App& app) {
   command->add_option("--out", arguments->out, "Output folder")->required();
   CLI::Option* seed =
       command->add_option("--seed", arguments->seed, "Seed of every noise source (default 1)");
+  command->add_option("--laser", arguments->laser,
+                      "Replace the scenario's laser by a preset (" + presets_text() +
+                          "), keeping its scan rate; applied before --config and --set");
   command
       ->add_option("--config", arguments->config_file,
                    "YAML options (or a scenario.yaml from an earlier run)")
@@ -79,6 +89,16 @@ void add_sim_command(CLI::App& app) {
                     "Print the scenario's options as YAML and exit");
   command->callback([arguments, seed] {
     ScenarioOptions options = scenario_defaults(arguments->scenario);
+    if (!arguments->laser.empty()) {
+      const auto preset = laser_model_preset(arguments->laser);
+      if (!preset)
+        throw ConfigError(
+            "--laser", "unknown laser '" + arguments->laser + "' (known: " + presets_text() + ")");
+      // Keep the scenario's scan rate (e.g. the wheelchair logs at its control-cycle rate).
+      const double rate = options.laser.scan_rate_hz;
+      options.laser = *preset;
+      options.laser.scan_rate_hz = rate;
+    }
     if (!arguments->config_file.empty()) load_config(arguments->config_file, options);
     for (const auto& assignment : arguments->overrides) set_option(options, assignment);
     if (seed->count() > 0) options.seed = arguments->seed;

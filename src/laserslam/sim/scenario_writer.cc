@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 
 #include "laserslam/io/atomic_file.h"
@@ -23,6 +24,25 @@ YAML::Node flow(std::initializer_list<double> values) {
   node.SetStyle(YAML::EmitterStyle::Flow);
   for (const double v : values) node.push_back(v);
   return node;
+}
+
+// yaml-cpp writes doubles with 17 digits (2.1000000000000001); a person reads 2.1. Scalars
+// that are numbers are rewritten in their shortest exact form.
+void tidy_numbers(YAML::Node node) {
+  if (node.IsScalar()) {
+    const std::string& text = node.Scalar();
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error == std::errc() && end == text.data() + text.size() &&
+        text.find_first_of(".eE") != std::string::npos) {
+      const std::string shortest = format_number(value);
+      if (shortest.size() < text.size()) node = shortest;
+    }
+  } else if (node.IsMap()) {
+    for (auto entry : node) tidy_numbers(entry.second);
+  } else if (node.IsSequence()) {
+    for (auto item : node) tidy_numbers(item);
+  }
 }
 
 YAML::Node mount_node(const Mount& m) {
@@ -113,8 +133,8 @@ std::string scenario_yaml(const ScenarioRun& run, const std::vector<std::string>
   root["dimensions"] = run.dimensions;
   root["sensors"] = sensors_node(run);
   root["options"] = YAML::Load(options_to_yaml(run.options));
+  tidy_numbers(root);
   YAML::Emitter out;
-  out.SetDoublePrecision(10);
   out << root;
   return "# laserslam simulated scenario '" + run.info.name +
          "' (docs/sim.md)\n"
@@ -173,7 +193,12 @@ ScenarioOutput write_scenario(ScenarioRun& run, const std::filesystem::path& dir
       }
     }
   }
-  // All data generated: now the files appear.
+  // All data generated. What could still fail for a reason other than the disk (the raster of
+  // a huge world) is prepared before the first file appears.
+  if (!run.markers.empty()) files.emplace_back(ScenarioFiles::kMarkers);
+  std::sort(files.begin(), files.end());
+  const WorldRaster raster = rasterize_world(run.world->world(), run.options.map);
+  const std::string description = scenario_yaml(run, files);
   laser_log.commit();
   if (imu_log) imu_log->commit();
   if (gps_log) gps_log->commit();
@@ -187,16 +212,11 @@ ScenarioOutput write_scenario(ScenarioRun& run, const std::filesystem::path& dir
   }
   write_tum(dir / ScenarioFiles::kTruth, truth);
   write_tum_3d(dir / ScenarioFiles::kLaserTruth, times, laser_poses);
-  if (!run.markers.empty()) {
-    write_markers(dir / ScenarioFiles::kMarkers, run.markers);
-    files.emplace_back(ScenarioFiles::kMarkers);
-  }
+  if (!run.markers.empty()) write_markers(dir / ScenarioFiles::kMarkers, run.markers);
   write_world_file(dir / ScenarioFiles::kWorld, run.world->world());
-  const WorldRaster raster = rasterize_world(run.world->world(), run.options.map);
   write_pgm(dir / ScenarioFiles::kWorldImage, raster.image);
   write_map_yaml(dir / ScenarioFiles::kWorldMap, raster.map_yaml(ScenarioFiles::kWorldImage));
-  std::sort(files.begin(), files.end());
-  write_file_atomically(dir / ScenarioFiles::kScenario, scenario_yaml(run, files));
+  write_file_atomically(dir / ScenarioFiles::kScenario, description);
 
   const SimulationStatistics& stats = sim.statistics();
   ScenarioOutput output;

@@ -138,7 +138,7 @@ const std::vector<ScenarioInfo>& scenario_list() {
       {"corridor-head-motion", "walker",
        "corridor-obstacles walked with strong head motion about all three axes"},
       {"room", "walker",
-       "7 x 8 m room with four head-level obstacles; ~26 m walk through 8 markers back to the "
+       "7 x 8 m room with four head-level obstacles; ~25 m walk through 8 markers back to the "
        "start"},
       {"office-loop-6", "walker",
        "corridor walk entering 6 offices (3 s pauses), then back visiting them in reverse order"},
@@ -381,7 +381,8 @@ ScenarioRun make_scenario(const ScenarioOptions& options) {
     dims["laser_height_m"] = o.laser_mount.z_m;
   }
   if (const auto bounds = run.world->world().bounds()) {
-    dims["world_bounds_m"] = pair(bounds->size().x(), bounds->size().y());
+    dims["world_bounds_m"] = pair(std::round(bounds->size().x() * 1000.0) / 1000.0,
+                                  std::round(bounds->size().y() * 1000.0) / 1000.0);
   }
   dims["path_length_m"] = std::round(run.path_length_m * 100.0) / 100.0;
   dims["duration_s"] =
