@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -215,7 +216,13 @@ TEST(ScenarioWriter, WheelchairLogCarriesOdometryThatDriftsFromTheTruth) {
   TemporaryDirectory dir;
   ScenarioRun run =
       make_scenario(with("wheelchair-outdoor", {"laser.beams=91", "laser.angle_increment_deg=3"}));
-  write_scenario(run, dir.path());
+  const ScenarioOutput output = write_scenario(run, dir.path());
+  EXPECT_NE(std::find(output.files.begin(), output.files.end(), "landmarks.txt"),
+            output.files.end());
+  // 13 buildings × 4 corners, the trap's corners, 13 poles and 9 trees.
+  const std::string landmarks = read_text_file(dir / "landmarks.txt");
+  EXPECT_NE(landmarks.find("pole_0 cylinder 10 6.3 0.06\n"), std::string::npos);
+  EXPECT_NE(landmarks.find("building_b1#0 convex_corner 10 10 0\n"), std::string::npos);
   CarmenReader reader((dir / "laser.log").string());
   Pose2 last_truth;
   Pose2 last_odometry;

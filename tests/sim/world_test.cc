@@ -179,5 +179,27 @@ TEST(WorldRaster, MarksFootprintsInTheHeightBand) {
                   .isApprox(raster.origin_m + Eigen::Vector2d(0.05, 0.05)));
 }
 
+TEST(WorldLandmarks, CornersAndCylindersInTheHeightBand) {
+  World world;
+  // An L-shaped building (5 convex corners, 1 concave), clockwise on purpose.
+  world.prisms.push_back({"l", {{0, 0}, {0, 2}, {1, 2}, {1, 1}, {2, 1}, {2, 0}}, 0.0, 5.0});
+  world.prisms.push_back({"bed", rectangle_footprint({5, 5}, {6, 6}), 0.0, 0.3});
+  world.cylinders.push_back({"pole", {3, 3}, 0.06, 0.0, 4.0});
+  const auto landmarks = world_landmarks(world, 0.45, 0.45);
+  ASSERT_EQ(landmarks.size(), 7U);  // the low bed is not seen at 0.45 m
+  int convex = 0;
+  for (const auto& l : landmarks) {
+    convex += l.kind == LandmarkKind::kConvexCorner ? 1 : 0;
+    if (l.kind == LandmarkKind::kConcaveCorner) {
+      EXPECT_TRUE(l.position.isApprox(Eigen::Vector2d(1, 1)));
+      EXPECT_EQ(l.id, "l#3");
+    }
+  }
+  EXPECT_EQ(convex, 5);
+  EXPECT_EQ(landmarks.back().id, "pole");
+  EXPECT_DOUBLE_EQ(landmarks.back().radius_m, 0.06);
+  EXPECT_EQ(landmark_kind_name(LandmarkKind::kConcaveCorner), "concave_corner");
+}
+
 }  // namespace
 }  // namespace laserslam

@@ -120,6 +120,18 @@ void write_tum_3d(const std::filesystem::path& path, const std::vector<double>& 
   file.commit();
 }
 
+void write_landmarks(const std::filesystem::path& path,
+                     const std::vector<WorldLandmark>& landmarks) {
+  AtomicFile file(path);
+  file.stream() << "# id kind x_m y_m radius_m\n";
+  for (const auto& l : landmarks) {
+    file.stream() << l.id << " " << landmark_kind_name(l.kind) << " "
+                  << format_number(l.position.x()) << " " << format_number(l.position.y()) << " "
+                  << format_number(l.radius_m) << "\n";
+  }
+  file.commit();
+}
+
 std::string scenario_yaml(const ScenarioRun& run, const std::vector<std::string>& files) {
   YAML::Node root;
   root["scenario"] = run.info.name;
@@ -196,6 +208,8 @@ ScenarioOutput write_scenario(ScenarioRun& run, const std::filesystem::path& dir
   // All data generated. What could still fail for a reason other than the disk (the raster of
   // a huge world) is prepared before the first file appears.
   if (!run.markers.empty()) files.emplace_back(ScenarioFiles::kMarkers);
+  const bool robot = run.options.platform == Platform::kRobot;
+  if (robot) files.emplace_back(ScenarioFiles::kLandmarks);
   std::sort(files.begin(), files.end());
   const WorldRaster raster = rasterize_world(run.world->world(), run.options.map);
   const std::string description = scenario_yaml(run, files);
@@ -213,6 +227,11 @@ ScenarioOutput write_scenario(ScenarioRun& run, const std::filesystem::path& dir
   write_tum(dir / ScenarioFiles::kTruth, truth);
   write_tum_3d(dir / ScenarioFiles::kLaserTruth, times, laser_poses);
   if (!run.markers.empty()) write_markers(dir / ScenarioFiles::kMarkers, run.markers);
+  if (robot) {
+    // What the level laser can see: objects reaching its height.
+    const double z = run.options.laser_mount.z_m;
+    write_landmarks(dir / ScenarioFiles::kLandmarks, world_landmarks(run.world->world(), z, z));
+  }
   write_world_file(dir / ScenarioFiles::kWorld, run.world->world());
   write_pgm(dir / ScenarioFiles::kWorldImage, raster.image);
   write_map_yaml(dir / ScenarioFiles::kWorldMap, raster.map_yaml(ScenarioFiles::kWorldImage));

@@ -19,6 +19,7 @@ struct ScenarioFiles {
   static constexpr const char* kTruth = "truth.tum";  // planar base pose per scan
   static constexpr const char* kLaserTruth = "truth_laser.tum";  // 6-DoF laser pose per scan
   static constexpr const char* kMarkers = "markers.txt";
+  static constexpr const char* kLandmarks = "landmarks.txt";  // robot scenarios
   static constexpr const char* kScenario = "scenario.yaml";
   static constexpr const char* kWorld = "world.yaml";
   static constexpr const char* kWorldMap = "world_map.yaml";  // + world_map.pgm
@@ -39,6 +40,11 @@ ScenarioOutput write_scenario(ScenarioRun& run, const std::filesystem::path& dir
 
 // The human-readable scenario.yaml text (also a --config file: its `options` section).
 std::string scenario_yaml(const ScenarioRun& run, const std::vector<std::string>& files);
+
+// True landmarks, one per line: "id kind x_m y_m radius_m" (kind: cylinder, convex_corner,
+// concave_corner; radius 0 for corners).
+void write_landmarks(const std::filesystem::path& path,
+                     const std::vector<WorldLandmark>& landmarks);
 
 // A TUM trajectory of full 3D poses, "t x y z qx qy qz qw" (atomic write).
 void write_tum_3d(const std::filesystem::path& path, const std::vector<double>& timestamps_s,

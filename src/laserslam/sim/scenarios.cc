@@ -7,6 +7,7 @@
 #include "laserslam/geometry/angle.h"
 #include "laserslam/sim/collision.h"
 #include "laserslam/sim/mower.h"
+#include "laserslam/sim/routes.h"
 #include "laserslam/sim/walker.h"
 #include "laserslam/sim/world_file.h"
 #include "laserslam/sim/worlds.h"
@@ -16,94 +17,12 @@ namespace {
 
 using Eigen::Vector2d;
 
-struct MarkerSpec {
-  std::string id;
-  Vector2d position;
-};
-
 constexpr double kMarkerPassRadiusM = 0.3;
 
 bool is_corridor(const std::string& name) { return name.rfind("corridor-", 0) == 0; }
 bool is_office_loop(const std::string& name) { return name.rfind("office-loop-", 0) == 0; }
-
-std::vector<std::string> office_loop_rooms(const std::string& name) {
-  if (name == "office-loop-6") return {"S2", "N1", "N3", "S6", "S8", "W1"};
-  if (name == "office-loop-7") return {"S2", "N1", "N3", "S6", "N5", "S8", "W1"};
-  return {"S2", "N1", "S4", "N3", "S6", "N5", "S8", "W1"};
-}
-
-// 16 markers on the corridor centre line: 12 along the first leg, 4 along the second, at least
-// 1.5 m from the corner so that the rounded corner of the walk passes right over them.
-std::vector<MarkerSpec> corridor_markers() {
-  std::vector<MarkerSpec> markers;
-  for (int k = 0; k < 12; ++k) markers.push_back({"", {3.0 + 3.0 * k, 6.0}});
-  for (const double y : {8.5, 11.0, 13.5, 16.0}) markers.push_back({"", {39.0, y}});
-  for (std::size_t i = 0; i < markers.size(); ++i) {
-    markers[i].id = (i < 9 ? "M0" : "M") + std::to_string(i + 1);
-  }
-  return markers;
-}
-
-// 8 markers in the room, on the straight parts of the walk.
-std::vector<MarkerSpec> room_markers() {
-  const std::vector<Vector2d> points = {{2.5, 1.0}, {4.5, 1.0}, {6.0, 3.0}, {6.0, 5.0},
-                                        {4.5, 7.0}, {2.5, 7.0}, {1.0, 5.5}, {2.5, 4.0}};
-  std::vector<MarkerSpec> markers;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    markers.push_back({"M0" + std::to_string(i + 1), points[i]});
-  return markers;
-}
-
-std::vector<WalkWaypoint> walk(const std::vector<Vector2d>& points) {
-  std::vector<WalkWaypoint> route;
-  for (const auto& p : points) route.push_back({p, false, 0.0});
-  return route;
-}
-
-std::vector<WalkWaypoint> office_loop_route(const std::string& name, double pause_s) {
-  std::vector<OfficeRoom> visited;
-  const auto all = corridor_offices();
-  for (const auto& room : office_loop_rooms(name)) {
-    visited.push_back(
-        *std::find_if(all.begin(), all.end(), [&](const OfficeRoom& r) { return r.name == room; }));
-  }
-  std::vector<WalkWaypoint> route = {{{1.0, 6.0}, false, 0.0}};
-  const auto visit = [&](const OfficeRoom& room) {
-    route.push_back({room.corridor_point, false, 0.0});
-    route.push_back({room.door, false, 0.0});
-    route.push_back({room.center, true, pause_s});
-    route.push_back({room.door, false, 0.0});
-    route.push_back({room.corridor_point, false, 0.0});
-  };
-  const Vector2d corner(39.0, 6.0);
-  bool corner_done = false;
-  for (const auto& room : visited) {
-    if (!corner_done && room.corridor_point.y() > 6.5) {
-      route.push_back({corner, false, 0.0});
-      corner_done = true;
-    }
-    visit(room);
-  }
-  if (!corner_done) route.push_back({corner, false, 0.0});
-  route.push_back({{39.0, 16.5}, true, 0.0});
-  // The way back: the same rooms in reverse order, to the start.
-  corner_done = false;
-  for (auto it = visited.rbegin(); it != visited.rend(); ++it) {
-    if (!corner_done && it->corridor_point.y() < 6.5) {
-      route.push_back({corner, false, 0.0});
-      corner_done = true;
-    }
-    visit(*it);
-  }
-  if (!corner_done) route.push_back({corner, false, 0.0});
-  route.push_back({{1.0, 6.0}, false, 0.0});
-  return route;
-}
-
-std::vector<Vector2d> lawn_scan_points() {
-  return {{1.5, 5.0},  {3.5, 5.0},  {5.5, 5.0},  {7.5, 5.0},  {8.0, 2.5},  {10.5, 2.5},
-          {13.0, 2.5}, {14.0, 5.0}, {13.5, 5.0}, {13.0, 8.5}, {10.5, 9.0}, {8.5, 9.0},
-          {7.0, 9.0},  {6.2, 10.8}, {3.5, 10.8}, {2.0, 9.0},  {2.0, 7.0},  {2.0, 5.8}};
+int office_loop_size(const std::string& name) {
+  return std::stoi(name.substr(std::string("office-loop-").size()));
 }
 
 YAML::Node pair(double a, double b) {
@@ -239,16 +158,139 @@ RobotSimulationOptions robot_simulation_options(const ScenarioOptions& o) {
   return robot;
 }
 
+namespace {
+
+// The walker scenarios: helmet walks with markers.
+std::shared_ptr<const Motion> build_walk(ScenarioRun& run) {
+  const ScenarioOptions& o = run.options;
+  YAML::Node& dims = run.dimensions;
+  std::vector<WalkWaypoint> route;
+  std::vector<SurveyMarker> markers;
+  if (o.scenario == "room") {
+    route = room_walk();
+    markers = room_markers();
+    dims["room_size_m"] = pair(7.0, 8.0);
+    dims["head_level_obstacles"] = 4;
+  } else {
+    if (is_office_loop(o.scenario)) {
+      const auto rooms = office_loop_rooms(office_loop_size(o.scenario));
+      route = office_loop_walk(rooms, o.walker.pause_s);
+      YAML::Node list(YAML::NodeType::Sequence);
+      list.SetStyle(YAML::EmitterStyle::Flow);
+      for (const auto& r : rooms) list.push_back(r);
+      dims["rooms_visited"] = list;
+      dims["pause_in_room_s"] = o.walker.pause_s;
+    } else {
+      route = corridor_walk();
+    }
+    markers = corridor_markers();
+    const bool obstacles =
+        o.scenario == "corridor-obstacles" || o.scenario == "corridor-head-motion";
+    dims["floor_size_m"] = pair(40.0, 17.0);
+    dims["corridor_width_m"] = 2.0;
+    dims["corridor_legs_m"] = pair(40.0, 10.0);
+    dims["offices"] = 14;
+    dims["doors"] = o.scenario == "corridor-closed" ? "closed" : "open";
+    dims["door_size_m"] = pair(1.0, std::min(2.1, o.ceiling_height_m));
+    dims["corridor_obstacles"] = obstacles ? 8 : 0;
+  }
+  dims["ceiling_height_m"] = o.ceiling_height_m;
+  dims["laser_height_m"] = o.walker.head_height_m + o.laser_mount.z_m;
+  const auto motion = std::make_shared<WalkerMotion>(
+      route, o.walker, make_rng(o.seed, kMotionStream), o.start_time_s);
+  for (const auto& marker : markers) {
+    for (const double t : motion->pass_times(marker.position, kMarkerPassRadiusM)) {
+      run.markers.push_back({marker.id, marker.position, t});
+    }
+  }
+  std::stable_sort(run.markers.begin(), run.markers.end(),
+                   [](const ReferenceMarker& a, const ReferenceMarker& b) {
+                     return a.timestamp_s < b.timestamp_s;
+                   });
+  dims["markers"] = static_cast<int>(markers.size());
+  dims["marker_passes"] = static_cast<int>(run.markers.size());
+  run.path_length_m = motion->path_length_m();
+  return motion;
+}
+
+// The lawn: a mower stopping at scan points to scan level and tilted.
+std::shared_ptr<const MowerMotion> build_mower(ScenarioRun& run) {
+  const ScenarioOptions& o = run.options;
+  YAML::Node& dims = run.dimensions;
+  const auto points = lawn_scan_points();
+  const auto motion =
+      std::make_shared<MowerMotion>(points, o.mower, 1.0 / o.laser.scan_rate_hz, o.start_time_s);
+  run.path_length_m = motion->path_length_m();
+  dims["garden_size_m"] = pair(16.0, 12.0);
+  YAML::Node table;
+  table["top_size_m"] = pair(1.05, 0.35);
+  table["height_m"] = o.lawn.table_height_m;
+  table["center_m"] = pair(o.lawn.table_x_m, o.lawn.table_y_m);
+  table["yaw_deg"] = o.lawn.table_yaw_deg;
+  dims["table"] = table;
+  YAML::Node bed;
+  bed["size_m"] = pair(2.28, 1.03);
+  bed["height_m"] = 0.3;
+  bed["center_m"] = pair(o.lawn.flower_bed_x_m, o.lawn.flower_bed_y_m);
+  bed["yaw_deg"] = o.lawn.flower_bed_yaw_deg;
+  dims["flower_bed"] = bed;
+  dims["scan_points"] = static_cast<int>(points.size());
+  YAML::Node tilts(YAML::NodeType::Sequence);
+  tilts.SetStyle(YAML::EmitterStyle::Flow);
+  for (const double tilt : o.mower.tilt_steps_deg) tilts.push_back(tilt);
+  dims["tilt_steps_deg"] = tilts;
+  dims["laser_height_m"] = o.laser_mount.z_m;
+  return motion;
+}
+
+// The wheelchair's scripted loop, checked against the world.
+std::shared_ptr<const Motion> build_drive(ScenarioRun& run) {
+  const ScenarioOptions& o = run.options;
+  YAML::Node& dims = run.dimensions;
+  const Trajectory samples = drive_route(urban_loop(), o.drive, o.start_time_s);
+  const FootprintCollision collision(run.world->world(), o.drive.ground_clearance_m,
+                                     o.drive.body_height_m);
+  for (std::size_t i = 0; i < samples.size(); i += 10) {
+    if (const auto object = collision.collides(samples[i].pose.translation(), o.drive.radius_m)) {
+      throw ConfigError("world_file",
+                        "the scripted route hits '" + run.world->world().object_name(*object) +
+                            "' at t = " + std::to_string(samples[i].timestamp_s) + " s");
+    }
+  }
+  run.path_length_m = path_length_m(samples);
+  dims["loop_m"] = pair(45.0, 30.0);
+  dims["loop_length_m"] = 150.0;
+  int poles = 0;
+  int trees = 0;
+  for (const auto& c : run.world->world().cylinders) {
+    poles += c.name.rfind("pole_", 0) == 0 ? 1 : 0;
+    trees += c.name.rfind("tree_", 0) == 0 ? 1 : 0;
+  }
+  dims["poles"] = poles;
+  dims["trees"] = trees;
+  YAML::Node trap;
+  trap["center_m"] = pair(30.0, 43.5);
+  trap["size_m"] = pair(3.0, 3.0);
+  trap["opening"] = "south";
+  trap["wall_height_m"] = 1.0;
+  dims["u_trap"] = trap;
+  dims["laser_height_m"] = o.laser_mount.z_m;
+  return std::make_shared<SampledMotion>(samples);
+}
+
+}  // namespace
+
 ScenarioRun make_scenario(const ScenarioOptions& options) {
   options.validate();
-  ScenarioRun run;
   const auto& list = scenario_list();
   const auto info = std::find_if(list.begin(), list.end(),
                                  [&](const ScenarioInfo& s) { return s.name == options.scenario; });
   if (info == list.end()) scenario_defaults(options.scenario);  // throws
+  ScenarioRun run;
   run.info = *info;
   run.options = options;
   run.world = scenario_world(options);
+  run.dimensions = YAML::Node(YAML::NodeType::Map);
   const ScenarioOptions& o = run.options;
 
   SimulationSetup setup;
@@ -263,123 +305,22 @@ ScenarioRun make_scenario(const ScenarioOptions& options) {
   setup.odometry = o.odometry;
   setup.log_pose = o.log_pose;
   setup.seed = o.seed;
-  if (o.platform != Platform::kMower) setup.gps.enabled = false;
-  if (o.platform != Platform::kRobot) setup.odometry.enabled = false;
-  if (o.platform == Platform::kRobot) setup.imu.enabled = false;
-
-  YAML::Node& dims = run.dimensions;
-  dims = YAML::Node(YAML::NodeType::Map);
-  if (o.platform == Platform::kWalker) {
-    std::vector<WalkWaypoint> route;
-    std::vector<MarkerSpec> markers;
-    if (o.scenario == "room") {
-      route = walk(
-          {{1.0, 1.0}, {6.0, 1.0}, {6.0, 7.0}, {1.0, 7.0}, {1.0, 4.0}, {4.0, 4.0}, {1.0, 1.0}});
-      markers = room_markers();
-      dims["room_size_m"] = pair(7.0, 8.0);
-      dims["head_level_obstacles"] = 4;
-    } else {
-      if (is_office_loop(o.scenario)) {
-        route = office_loop_route(o.scenario, o.walker.pause_s);
-        YAML::Node rooms(YAML::NodeType::Sequence);
-        rooms.SetStyle(YAML::EmitterStyle::Flow);
-        for (const auto& r : office_loop_rooms(o.scenario)) rooms.push_back(r);
-        dims["rooms_visited"] = rooms;
-        dims["pause_in_room_s"] = o.walker.pause_s;
-      } else {
-        route = walk({{1.0, 6.0}, {39.0, 6.0}, {39.0, 16.5}});
-      }
-      markers = corridor_markers();
-      dims["floor_size_m"] = pair(40.0, 17.0);
-      dims["corridor_width_m"] = 2.0;
-      dims["corridor_legs_m"] = pair(40.0, 10.0);
-      dims["offices"] = 14;
-      dims["doors"] = o.scenario == "corridor-closed" ? "closed" : "open";
-      dims["door_size_m"] = pair(1.0, std::min(2.1, o.ceiling_height_m));
-      dims["corridor_obstacles"] =
-          o.scenario == "corridor-obstacles" || o.scenario == "corridor-head-motion" ? 8 : 0;
-    }
-    dims["ceiling_height_m"] = o.ceiling_height_m;
-    dims["laser_height_m"] = o.walker.head_height_m + o.laser_mount.z_m;
-    const auto motion = std::make_shared<WalkerMotion>(
-        route, o.walker, make_rng(o.seed, kMotionStream), o.start_time_s);
-    for (const auto& marker : markers) {
-      for (const double t : motion->pass_times(marker.position, kMarkerPassRadiusM)) {
-        run.markers.push_back({marker.id, marker.position, t});
-      }
-    }
-    std::stable_sort(run.markers.begin(), run.markers.end(),
-                     [](const ReferenceMarker& a, const ReferenceMarker& b) {
-                       return a.timestamp_s < b.timestamp_s;
-                     });
-    dims["markers"] = static_cast<int>(markers.size());
-    dims["marker_passes"] = static_cast<int>(run.markers.size());
-    run.path_length_m = motion->path_length_m();
-    setup.scan_times_s =
-        regular_times(motion->start_time_s(), motion->end_time_s(), o.laser.scan_rate_hz);
-    setup.motion = motion;
-  } else if (o.platform == Platform::kMower) {
-    const auto points = lawn_scan_points();
-    const auto motion =
-        std::make_shared<MowerMotion>(points, o.mower, 1.0 / o.laser.scan_rate_hz, o.start_time_s);
-    for (const auto& scan : motion->scans()) setup.scan_times_s.push_back(scan.timestamp_s);
+  // Each platform has its own sensors: the helmet laser + IMU, the mower laser + IMU + GPS,
+  // the wheelchair laser + wheel odometry.
+  setup.gps.enabled = o.platform == Platform::kMower && o.gps.enabled;
+  setup.odometry.enabled = o.platform == Platform::kRobot && o.odometry.enabled;
+  setup.imu.enabled = o.platform != Platform::kRobot && o.imu.enabled;
+  if (o.platform == Platform::kMower) {
+    const auto mower = build_mower(run);
+    for (const auto& scan : mower->scans()) setup.scan_times_s.push_back(scan.timestamp_s);
     setup.has_gimbal = true;
-    setup.motion = motion;
-    run.path_length_m = motion->path_length_m();
-    dims["garden_size_m"] = pair(16.0, 12.0);
-    YAML::Node table;
-    table["top_size_m"] = pair(1.05, 0.35);
-    table["height_m"] = o.lawn.table_height_m;
-    table["center_m"] = pair(o.lawn.table_x_m, o.lawn.table_y_m);
-    table["yaw_deg"] = o.lawn.table_yaw_deg;
-    dims["table"] = table;
-    YAML::Node bed;
-    bed["size_m"] = pair(2.28, 1.03);
-    bed["height_m"] = 0.3;
-    bed["center_m"] = pair(o.lawn.flower_bed_x_m, o.lawn.flower_bed_y_m);
-    bed["yaw_deg"] = o.lawn.flower_bed_yaw_deg;
-    dims["flower_bed"] = bed;
-    dims["scan_points"] = static_cast<int>(points.size());
-    YAML::Node tilts(YAML::NodeType::Sequence);
-    tilts.SetStyle(YAML::EmitterStyle::Flow);
-    for (const double tilt : o.mower.tilt_steps_deg) tilts.push_back(tilt);
-    dims["tilt_steps_deg"] = tilts;
-    dims["laser_height_m"] = o.laser_mount.z_m;
+    setup.motion = mower;
   } else {
-    const Trajectory samples = drive_route(urban_loop(), o.drive, o.start_time_s);
-    // A scripted route must be drivable: check it against the (possibly user-given) world.
-    const FootprintCollision collision(run.world->world(), o.drive.ground_clearance_m,
-                                       o.drive.body_height_m);
-    for (std::size_t i = 0; i < samples.size(); i += 10) {
-      if (const auto object = collision.collides(samples[i].pose.translation(), o.drive.radius_m)) {
-        throw ConfigError("world_file",
-                          "the scripted route hits '" + run.world->world().object_name(*object) +
-                              "' at t = " + std::to_string(samples[i].timestamp_s) + " s");
-      }
-    }
-    const auto motion = std::make_shared<SampledMotion>(samples);
-    run.path_length_m = path_length_m(samples);
-    setup.scan_times_s =
-        regular_times(motion->start_time_s(), motion->end_time_s(), o.laser.scan_rate_hz);
-    setup.motion = motion;
-    dims["loop_m"] = pair(45.0, 30.0);
-    dims["loop_length_m"] = 150.0;
-    int poles = 0;
-    int trees = 0;
-    for (const auto& c : run.world->world().cylinders) {
-      poles += c.name.rfind("pole_", 0) == 0 ? 1 : 0;
-      trees += c.name.rfind("tree_", 0) == 0 ? 1 : 0;
-    }
-    dims["poles"] = poles;
-    dims["trees"] = trees;
-    YAML::Node trap;
-    trap["center_m"] = pair(30.0, 43.5);
-    trap["size_m"] = pair(3.0, 3.0);
-    trap["opening"] = "south";
-    trap["wall_height_m"] = 1.0;
-    dims["u_trap"] = trap;
-    dims["laser_height_m"] = o.laser_mount.z_m;
+    setup.motion = o.platform == Platform::kWalker ? build_walk(run) : build_drive(run);
+    setup.scan_times_s = regular_times(setup.motion->start_time_s(), setup.motion->end_time_s(),
+                                       o.laser.scan_rate_hz);
   }
+  YAML::Node& dims = run.dimensions;
   if (const auto bounds = run.world->world().bounds()) {
     dims["world_bounds_m"] = pair(std::round(bounds->size().x() * 1000.0) / 1000.0,
                                   std::round(bounds->size().y() * 1000.0) / 1000.0);

@@ -158,6 +158,46 @@ std::vector<Eigen::Vector2d> wall_footprint(const Eigen::Vector2d& a, const Eige
   return {a - side, b - side, b + side, a + side};
 }
 
+std::vector<WorldLandmark> world_landmarks(const World& world, double min_height_m,
+                                           double max_height_m) {
+  std::vector<WorldLandmark> landmarks;
+  const auto in_band = [&](double base, double top) {
+    return top >= min_height_m && base <= max_height_m;
+  };
+  for (const Prism& prism : world.prisms) {
+    if (!in_band(prism.base_m, prism.top_m)) continue;
+    const std::size_t n = prism.footprint.size();
+    const double orientation = polygon_area(prism.footprint) > 0.0 ? 1.0 : -1.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Eigen::Vector2d& prev = prism.footprint[(k + n - 1) % n];
+      const Eigen::Vector2d& here = prism.footprint[k];
+      const Eigen::Vector2d& next = prism.footprint[(k + 1) % n];
+      const double turn = orientation * cross(here - prev, next - here);
+      if (std::abs(turn) < 1e-12) continue;  // a straight vertex is no corner
+      landmarks.push_back({prism.name + "#" + std::to_string(k),
+                           turn > 0.0 ? LandmarkKind::kConvexCorner : LandmarkKind::kConcaveCorner,
+                           here, 0.0});
+    }
+  }
+  for (const Cylinder& c : world.cylinders) {
+    if (in_band(c.base_m, c.top_m))
+      landmarks.push_back({c.name, LandmarkKind::kCylinder, c.center, c.radius_m});
+  }
+  return landmarks;
+}
+
+std::string landmark_kind_name(LandmarkKind kind) {
+  switch (kind) {
+    case LandmarkKind::kCylinder:
+      return "cylinder";
+    case LandmarkKind::kConvexCorner:
+      return "convex_corner";
+    case LandmarkKind::kConcaveCorner:
+      return "concave_corner";
+  }
+  return "?";
+}
+
 double polygon_area(const std::vector<Eigen::Vector2d>& polygon) {
   double twice = 0.0;
   for (std::size_t i = 0; i < polygon.size(); ++i) {

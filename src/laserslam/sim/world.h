@@ -68,6 +68,20 @@ std::vector<Eigen::Vector2d> box_footprint(const Eigen::Vector2d& center, double
 std::vector<Eigen::Vector2d> wall_footprint(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                                             double thickness_m);
 
+// Point features of a world with known positions, the ground truth for landmark SLAM: the
+// centres of cylinders (poles, trees) and the corners of prism footprints, each for objects
+// reaching into [min_height_m, max_height_m] (what a laser at that height can see).
+enum class LandmarkKind { kCylinder, kConvexCorner, kConcaveCorner };
+struct WorldLandmark {
+  std::string id;  // object name, "#k" for the k-th corner of a footprint
+  LandmarkKind kind = LandmarkKind::kCylinder;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  double radius_m = 0.0;  // cylinders
+};
+std::vector<WorldLandmark> world_landmarks(const World& world, double min_height_m,
+                                           double max_height_m);
+std::string landmark_kind_name(LandmarkKind kind);
+
 double polygon_area(const std::vector<Eigen::Vector2d>& polygon);  // signed, CCW positive
 bool point_in_polygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& point);
 
