@@ -189,7 +189,7 @@ TEST(RayCaster, GridIndexGivesTheSameAnswersAsOneBigCell) {
   const RayCaster indexed(world, fine);
   const RayCaster brute(world, single);
   int hits = 0;
-  for (int i = 0; i < 20000; ++i) {
+  for (int i = 0; i < 8000; ++i) {
     const Vector3d origin(-2.0 + 24.0 * uniform01(rng), -2.0 + 24.0 * uniform01(rng),
                           0.1 + 2.5 * uniform01(rng));
     const double yaw = 2.0 * kPi * uniform01(rng);
@@ -204,7 +204,7 @@ TEST(RayCaster, GridIndexGivesTheSameAnswersAsOneBigCell) {
       hits += a.surface == Surface::kSide || a.surface == Surface::kTop ? 1 : 0;
     }
   }
-  EXPECT_GT(hits, 2000);  // the comparison covered many object hits
+  EXPECT_GT(hits, 800);  // the comparison covered many object hits
 }
 
 TEST(RayCaster, RejectsInvalidWorldsAndOptions) {

@@ -160,13 +160,15 @@ TEST(Scenarios, OfficeLoopsEnterTheirRoomsOnTheWayOutAndBack) {
     const ScenarioRun run = make_scenario(with(name));
     EXPECT_EQ(run.dimensions["rooms_visited"].size(), rooms) << name;
     const Motion& motion = run.simulation->motion();
+    const auto offices = corridor_offices();
     std::map<std::string, int> visits;
-    for (const auto& room : corridor_offices()) {
-      bool inside = false;
-      for (double t = motion.start_time_s(); t < motion.end_time_s(); t += 0.1) {
-        const bool now = (motion.base_pose(t).translation().head<2>() - room.center).norm() < 0.2;
-        if (now && !inside) ++visits[room.name];
-        inside = now;
+    std::vector<bool> inside(offices.size(), false);
+    for (double t = motion.start_time_s(); t < motion.end_time_s(); t += 0.2) {
+      const Vector2d at = motion.base_pose(t).translation().head<2>();
+      for (std::size_t k = 0; k < offices.size(); ++k) {
+        const bool now = (at - offices[k].center).norm() < 0.2;
+        if (now && !inside[k]) ++visits[offices[k].name];
+        inside[k] = now;
       }
     }
     std::size_t visited = 0;

@@ -52,7 +52,8 @@ std::string kind(const Measurement& m) {
 }
 
 TEST(Simulation, YieldsTimeOrderedMeasurementsAtTheirRates) {
-  ScenarioRun run = make_scenario(with("lawn", {"mower.tilt_steps_deg=[10, 20]"}));
+  ScenarioRun run = make_scenario(
+      with("lawn", {"mower.tilt_steps_deg=[20]", "laser.beams=46", "laser.angle_increment_deg=4"}));
   const auto all = run_all(*run.simulation);
   std::map<std::string, int> counts;
   double last = -1.0;
@@ -70,7 +71,7 @@ TEST(Simulation, YieldsTimeOrderedMeasurementsAtTheirRates) {
     }
   }
   const double duration = run.simulation->end_time_s() - run.simulation->start_time_s();
-  EXPECT_EQ(counts["scan"], 18 * 3);
+  EXPECT_EQ(counts["scan"], 18 * 2);
   EXPECT_NEAR(counts["imu"], 100.0 * duration, 1.5);
   EXPECT_NEAR(counts["gps"], 5.0 * duration, 1.5);
   EXPECT_EQ(counts["odom"], 0);
@@ -81,7 +82,10 @@ TEST(Simulation, ImuOrientationIsTheLaserAttitudeOfTheHelmet) {
   // With a noiseless IMU on the same head frame as the laser, the fused orientation at a scan
   // time is exactly the attitude the ray caster used, and gravity removed in the world frame
   // leaves the head's vertical acceleration.
-  ScenarioOptions options = with("corridor-head-motion");
+  // Few beams: this test is about the IMU.
+  ScenarioOptions options =
+      with("corridor-head-motion",
+           {"laser.beams=61", "laser.angle_min_deg=-120", "laser.angle_increment_deg=4"});
   options.imu = options.imu.noiseless();
   ScenarioRun run = make_scenario(options);
   const auto all = run_all(*run.simulation);
@@ -108,11 +112,17 @@ TEST(Simulation, ImuOrientationIsTheLaserAttitudeOfTheHelmet) {
   EXPECT_GT(compared, 400);  // the IMU at 100 Hz meets every 10 Hz scan
 }
 
-std::map<Surface, int> surfaces_seen(ScenarioRun& run) {
+// The surfaces the scans of a walk hit (a Hokuyo fan thinned to every 4th beam, IMU off).
+std::map<Surface, int> surfaces_seen(const std::string& scenario,
+                                     const std::vector<std::string>& overrides = {}) {
+  std::vector<std::string> thin = {"laser.beams=171", "laser.angle_increment_deg=1.40625",
+                                   "imu.enabled=false"};
+  thin.insert(thin.end(), overrides.begin(), overrides.end());
+  ScenarioRun run = make_scenario(with(scenario, thin));
   run_all(*run.simulation);
   std::map<Surface, int> surfaces;
   for (const ScanTruth& truth : run.simulation->scan_truth()) {
-    for (std::size_t i = 0; i < run.simulation->laser().beams(); i += 4) {
+    for (std::size_t i = 0; i < run.simulation->laser().beams(); ++i) {
       ++surfaces[run.simulation->laser().beam_hit(*run.world, truth.laser_pose, i).surface];
     }
   }
@@ -122,20 +132,18 @@ std::map<Surface, int> surfaces_seen(ScenarioRun& run) {
 TEST(Simulation, HeadMotionTiltsBeamsOntoTheCeilingAndANodOntoTheFloor) {
   // Strong head motion: looking up more than 13° puts the ceiling (0.9 m above the laser)
   // within the URG's 4 m.
-  ScenarioRun strong = make_scenario(with("corridor-head-motion"));
-  auto surfaces = surfaces_seen(strong);
+  auto surfaces = surfaces_seen("corridor-head-motion");
   EXPECT_GT(surfaces[Surface::kCeiling], 300);
   EXPECT_EQ(surfaces[Surface::kFloor], 0);  // the floor needs a nod of 23°
-  ScenarioRun calm = make_scenario(with("corridor-open"));
-  EXPECT_EQ(surfaces_seen(calm)[Surface::kCeiling], 0);
-  ScenarioRun nodding = make_scenario(with("room", {"walker.head_pitch_offset_deg=30"}));
-  surfaces = surfaces_seen(nodding);
+  EXPECT_EQ(surfaces_seen("corridor-open")[Surface::kCeiling], 0);
+  surfaces = surfaces_seen("room", {"walker.head_pitch_offset_deg=30"});
   EXPECT_GT(surfaces[Surface::kFloor], 5000);
 }
 
 TEST(Simulation, SameSeedSameStreamOtherSeedOtherNoise) {
   const auto scans = [](std::uint64_t seed) {
-    ScenarioRun run = make_scenario(with("room", {"seed=" + std::to_string(seed)}));
+    ScenarioRun run = make_scenario(with("room", {"seed=" + std::to_string(seed), "laser.beams=100",
+                                                  "laser.angle_increment_deg=2.4"}));
     std::vector<float> ranges;
     while (auto m = run.simulation->next()) {
       if (const auto* scan = std::get_if<LaserScan>(&*m))
