@@ -258,7 +258,7 @@ TEST(Scenarios, WheelchairLoopHasLandmarksAndAUTrap) {
   EXPECT_EQ(run.options.laser.model, "sick-lms100");
   EXPECT_EQ(run.options.laser.beams, 541);
   EXPECT_TRUE(run.simulation->setup().odometry.enabled);
-  EXPECT_EQ(run.options.log_pose, LogPose::kOdometry);
+  EXPECT_EQ(run.options.log_pose, SimLogPose::kOdometry);
   EXPECT_NEAR(run.path_length_m, 150.0, 3.0);
   EXPECT_GE(run.dimensions["poles"].as<int>(), 10);
   EXPECT_GE(run.dimensions["trees"].as<int>(), 8);

@@ -38,10 +38,10 @@ void ScenarioOptions::validate() const {
   if (platform == Platform::kRobot) {
     validate_nested(odometry, "odometry");
     validate_nested(drive, "drive");
-    require(log_pose != LogPose::kOdometry || odometry.enabled, "log_pose",
+    require(log_pose != SimLogPose::kOdometry || odometry.enabled, "log_pose",
             "odometry poses need odometry.enabled");
   } else {
-    require(log_pose != LogPose::kOdometry, "log_pose", "this platform has no wheel odometry");
+    require(log_pose != SimLogPose::kOdometry, "log_pose", "this platform has no wheel odometry");
   }
 }
 

@@ -52,7 +52,7 @@ struct ScenarioOptions {
 
   std::uint64_t seed = 1;
   double start_time_s = 0.0;
-  LogPose log_pose = LogPose::kNone;
+  SimLogPose log_pose = SimLogPose::kNone;
   // A world file (docs/sim.md) replacing the scenario's built-in world; the route is kept.
   std::string world_file;
   double ceiling_height_m = 2.6;  // indoor worlds (walker scenarios)

@@ -11,6 +11,7 @@
 #include "laserslam/io/image_file.h"
 #include "laserslam/io/map_yaml.h"
 #include "laserslam/io/marker_file.h"
+#include "laserslam/io/number_format.h"
 #include "laserslam/io/options_yaml.h"
 #include "laserslam/io/tum_file.h"
 #include "laserslam/sim/world_file.h"
@@ -171,9 +172,9 @@ ScenarioOutput write_scenario(ScenarioRun& run, const std::filesystem::path& dir
                           std::to_string(run.options.seed));
   laser_log.write_comment(
       "scans carry " +
-      std::string(run.options.log_pose == LogPose::kNone       ? "zero poses (no odometry)"
-                  : run.options.log_pose == LogPose::kOdometry ? "wheel odometry"
-                                                               : "true poses") +
+      std::string(run.options.log_pose == SimLogPose::kNone       ? "zero poses (no odometry)"
+                  : run.options.log_pose == SimLogPose::kOdometry ? "wheel odometry"
+                                                                  : "true poses") +
       "; TRUEPOS lines carry the ground truth");
   laser_log.write_param("laserslam_scenario", run.info.name);
   std::optional<CarmenWriter> imu_log;

@@ -39,7 +39,7 @@ ScenarioOptions walker_defaults() {
   o.laser = hokuyo_urg_04lx();
   o.gps.enabled = false;
   o.odometry.enabled = false;
-  o.log_pose = LogPose::kNone;
+  o.log_pose = SimLogPose::kNone;
   return o;
 }
 
@@ -103,7 +103,7 @@ ScenarioOptions scenario_defaults(const std::string& name) {
     o.imu.yaw_drift_deg_per_min = 0.0;
     o.imu.yaw_random_walk_deg_per_sqrt_s = 0.002;
     o.odometry.enabled = false;
-    o.log_pose = LogPose::kNone;
+    o.log_pose = SimLogPose::kNone;
   } else {
     o.platform = Platform::kRobot;
     o.laser = sick_lms100();
@@ -112,7 +112,7 @@ ScenarioOptions scenario_defaults(const std::string& name) {
     o.laser_mount.z_m = 0.45;
     o.imu.enabled = false;
     o.gps.enabled = false;
-    o.log_pose = LogPose::kOdometry;
+    o.log_pose = SimLogPose::kOdometry;
     o.map.max_height_m = o.drive.body_height_m;
   }
   o.scenario = name;

@@ -91,12 +91,12 @@ void Simulation::emit_scan(double t) {
   if (odometry_) odometry_pose = odometry_->update(t, truth.base).pose;
   scan.odometry_pose = odometry_pose;
   switch (setup_.log_pose) {
-    case LogPose::kNone:
+    case SimLogPose::kNone:
       break;
-    case LogPose::kOdometry:
+    case SimLogPose::kOdometry:
       if (odometry_pose) scan.laser_pose = *odometry_pose * scan.laser_offset;
       break;
-    case LogPose::kTruth:
+    case SimLogPose::kTruth:
       scan.laser_pose = truth.base * scan.laser_offset;
       scan.odometry_pose = truth.base;
       break;

@@ -23,10 +23,12 @@ namespace laserslam {
 // Which pose a simulated scan carries in its CARMEN pose fields: none (all zero: the helmet and
 // the mower have no wheel odometry), the noisy wheel odometry (a raw robot log), or the truth
 // (a "corrected" log that `laserslam map` turns straight into the true map).
-enum class LogPose { kNone, kOdometry, kTruth };
+enum class SimLogPose { kNone, kOdometry, kTruth };
 
-inline constexpr std::array<std::pair<LogPose, std::string_view>, 3> enum_names(LogPose) {
-  return {{{LogPose::kNone, "none"}, {LogPose::kOdometry, "odometry"}, {LogPose::kTruth, "truth"}}};
+inline constexpr std::array<std::pair<SimLogPose, std::string_view>, 3> enum_names(SimLogPose) {
+  return {{{SimLogPose::kNone, "none"},
+           {SimLogPose::kOdometry, "odometry"},
+           {SimLogPose::kTruth, "truth"}}};
 }
 
 // Noise streams of a run: make_rng(seed, stream), one per noise source.
@@ -52,7 +54,7 @@ struct SimulationSetup {
   GpsModelOptions gps;
   Mount gps_mount;  // the antenna
   OdometryModelOptions odometry;
-  LogPose log_pose = LogPose::kNone;
+  SimLogPose log_pose = SimLogPose::kNone;
   std::uint64_t seed = 1;
 };
 

@@ -9,9 +9,9 @@
 #include "laserslam/common/error.h"
 #include "laserslam/geometry/angle.h"
 #include "laserslam/io/atomic_file.h"
-#include "laserslam/io/carmen_writer.h"
 #include "laserslam/io/image_file.h"
 #include "laserslam/io/map_yaml.h"
+#include "laserslam/io/number_format.h"
 
 namespace laserslam {
 namespace {
