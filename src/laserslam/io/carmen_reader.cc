@@ -48,6 +48,33 @@ Pose2 read_pose(const TextFields& fields, std::size_t index, std::string_view pr
           fields.number(index + 2, p + "theta")};
 }
 
+// The head shared by ROBOTLASERn and RAWLASERn: laser_type start_angle fov resolution max_range
+// accuracy remission_mode n [ranges] m [remissions], then `trailing_fields` more.
+struct CarmenLaserHead {
+  LaserScan scan;
+  std::size_t after_remissions = 0;  // index of the first field after the remissions
+};
+
+CarmenLaserHead read_laser_head(const TextFields& fields, std::string type,
+                                std::size_t trailing_fields) {
+  fields.require_at_least(9, "header");
+  const std::size_t beams = read_count(fields, 8, "num_readings");
+  fields.require_at_least(10 + beams, "ranges and num_remissions");
+  const std::size_t remissions = read_count(fields, 9 + beams, "num_remissions");
+  require_beam_count(fields, beams, remissions + 10 + trailing_fields);
+  CarmenLaserHead head;
+  head.scan.sensor = std::move(type);
+  head.scan.angle_min_rad = fields.number(2, "start_angle");
+  head.scan.angle_increment_rad = fields.number(4, "angular_resolution");
+  head.scan.range_max_m = fields.number(5, "maximum_range");
+  head.scan.ranges_m = read_ranges(fields, 9, beams);
+  for (std::size_t i = 0; i < remissions; ++i) {
+    head.scan.intensities.push_back(static_cast<float>(fields.number(10 + beams + i, "remission")));
+  }
+  head.after_remissions = 10 + beams + remissions;
+  return head;
+}
+
 double param_number(const std::map<std::string, std::string>& parameters, const std::string& key,
                     double fallback) {
   const auto it = parameters.find(key);
@@ -120,44 +147,18 @@ std::optional<Measurement> CarmenReader::parse(const TextFields& fields) {
   if (type == "FLASER" || type == "RLASER") {
     result = parse_flaser(fields, type == "RLASER");
   } else if (type == "ROBOTLASER1" || type == "ROBOTLASER2") {
-    // ROBOTLASER1 laser_type start_angle fov resolution max_range accuracy remission_mode
-    //   n [ranges] m [remissions] laser_x laser_y laser_theta robot_x robot_y robot_theta
-    //   tv rv forward_safety_dist side_safety_dist turn_axis ipc_timestamp host logger_timestamp
-    fields.require_at_least(9, "header");
-    const std::size_t beams = read_count(fields, 8, "num_readings");
-    fields.require_at_least(10 + beams, "ranges and num_remissions");
-    const std::size_t remissions = read_count(fields, 9 + beams, "num_remissions");
-    require_beam_count(fields, beams, remissions + 24);
-    LaserScan scan;
-    scan.sensor = type;
-    scan.angle_min_rad = fields.number(2, "start_angle");
-    scan.angle_increment_rad = fields.number(4, "angular_resolution");
-    scan.range_max_m = fields.number(5, "maximum_range");
-    scan.ranges_m = read_ranges(fields, 9, beams);
-    for (std::size_t i = 0; i < remissions; ++i) {
-      scan.intensities.push_back(static_cast<float>(fields.number(10 + beams + i, "remission")));
-    }
-    const std::size_t poses = 10 + beams + remissions;
+    // ... laser_x laser_y laser_theta robot_x robot_y robot_theta tv rv forward_safety_dist
+    //   side_safety_dist turn_axis ipc_timestamp host logger_timestamp
+    auto [scan, poses] = read_laser_head(fields, type, 14);
     scan.laser_pose = read_pose(fields, poses, "laser_pose_");
     scan.odometry_pose = read_pose(fields, poses + 3, "robot_pose_");
     scan.laser_offset = Pose2::between(*scan.odometry_pose, *scan.laser_pose);
     scan.timestamp_s = fields.number(poses + 11, "ipc_timestamp");
     result = std::move(scan);
   } else if (type.starts_with("RAWLASER") && type.size() == 9) {
-    // RAWLASERn laser_type start_angle fov resolution max_range accuracy remission_mode
-    //   n [ranges] m [remissions] ipc_timestamp host logger_timestamp
-    fields.require_at_least(9, "header");
-    const std::size_t beams = read_count(fields, 8, "num_readings");
-    fields.require_at_least(10 + beams, "ranges and num_remissions");
-    const std::size_t remissions = read_count(fields, 9 + beams, "num_remissions");
-    require_beam_count(fields, beams, remissions + 13);
-    LaserScan scan;
-    scan.sensor = type;
-    scan.angle_min_rad = fields.number(2, "start_angle");
-    scan.angle_increment_rad = fields.number(4, "angular_resolution");
-    scan.range_max_m = fields.number(5, "maximum_range");
-    scan.ranges_m = read_ranges(fields, 9, beams);
-    scan.timestamp_s = fields.number(10 + beams + remissions, "ipc_timestamp");
+    // ... ipc_timestamp host logger_timestamp
+    auto [scan, tail] = read_laser_head(fields, type, 3);
+    scan.timestamp_s = fields.number(tail, "ipc_timestamp");
     result = std::move(scan);
   } else if (type == "ODOM") {
     // ODOM x y theta tv rv accel ipc_timestamp host logger_timestamp
