@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/options_yaml.h"
+#include "laserslam/io/yaml_file.h"
 #include "laserslam/sim/scenario_writer.h"
 #include "laserslam/sim/scenarios.h"
 
@@ -33,14 +34,7 @@ std::string presets_text() {
 
 // A --config file is either a plain options file or a scenario.yaml (its `options` section).
 void load_config(const std::string& path, ScenarioOptions& options) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path, 0, "", "no such file");
-  } catch (const YAML::ParserException& error) {
-    throw InputError(path, static_cast<std::size_t>(error.mark.line + 1), "YAML", error.msg);
-  }
+  YAML::Node root = load_yaml_file(path);
   if (root.IsNull()) return;
   if (root.IsMap() && root["options"]) {
     if (root["scenario"] && root["scenario"].IsScalar() &&

@@ -7,6 +7,7 @@
 #include "laserslam/common/error.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/number_format.h"
+#include "laserslam/io/yaml_file.h"
 
 namespace laserslam {
 namespace {
@@ -41,14 +42,7 @@ void write_map_yaml(const std::filesystem::path& path, const MapYaml& map) {
 
 MapYaml read_map_yaml(const std::filesystem::path& path) {
   const std::string file = path.string();
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw InputError(file, 0, "", "no such file");
-  } catch (const YAML::ParserException& error) {
-    throw InputError(file, static_cast<std::size_t>(error.mark.line + 1), "YAML", error.msg);
-  }
+  YAML::Node root = load_yaml_file(file);
   if (!root.IsMap()) throw InputError(file, 0, "", "not a YAML map");
   MapYaml map;
   map.image = required<std::string>(root, "image", file);

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "laserslam/common/error.h"
+#include "laserslam/io/yaml_file.h"
 
 namespace laserslam {
 namespace options_detail {
@@ -205,15 +206,7 @@ void apply_options_yaml(const YAML::Node& node, Options& options, const std::str
 template <typename Options>
 void load_options_file(const std::filesystem::path& path, Options& options,
                        const std::string& section = "") {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path.string());
-  } catch (const YAML::BadFile&) {
-    throw InputError(path.string(), 0, "", "no such file");
-  } catch (const YAML::ParserException& error) {
-    throw InputError(path.string(), static_cast<std::size_t>(error.mark.line + 1), "YAML",
-                     error.msg);
-  }
+  YAML::Node root = load_yaml_file(path);
   if (root.IsNull()) return;
   if (!section.empty()) {
     root = root[section];

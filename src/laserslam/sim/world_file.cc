@@ -12,6 +12,7 @@
 #include "laserslam/io/image_file.h"
 #include "laserslam/io/map_yaml.h"
 #include "laserslam/io/number_format.h"
+#include "laserslam/io/yaml_file.h"
 
 namespace laserslam {
 namespace {
@@ -160,14 +161,7 @@ void read_object(const YAML::Node& node, const std::string& file, std::size_t in
 
 World load_world_file(const std::filesystem::path& path) {
   const std::string file = path.string();
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw InputError(file, 0, "", "no such file");
-  } catch (const YAML::ParserException& error) {
-    throw InputError(file, static_cast<std::size_t>(error.mark.line + 1), "YAML", error.msg);
-  }
+  YAML::Node root = load_yaml_file(file);
   if (root.IsNull()) throw InputError(file, 0, "", "empty world file");
   const NodeReader reader(root, file, "",
                           {"name", "floor", "ceiling_height_m", "occupancy_map", "objects"});
