@@ -60,6 +60,27 @@ TEST(ScanInserter, EachCellUpdatedOncePerScanAndHitsWin) {
   EXPECT_NEAR(grid.probability({3, 0}), 0.4, 1e-3) << "one miss, although three rays cross";
 }
 
+TEST(ScanInserter, TrackingListsCellsThatCrossTheOccupancyThreshold) {
+  OccupancyGrid grid;
+  const ScanInserter inserter;  // hit 0.7, miss 0.4
+  const CellValue occupied = cell_value_from_log_odds(log_odds_from_probability(0.6));
+  const InsertionChanges first =
+      inserter.insert_tracking(one_ray({1.025, 0.025}, true), grid, occupied);
+  EXPECT_EQ(first.cells_updated, 21U);
+  ASSERT_EQ(first.became_occupied.size(), 1U);
+  EXPECT_EQ(first.became_occupied.front(), (Cell{20, 0}));
+  EXPECT_TRUE(first.became_free.empty()) << "unknown cells that get a miss were never occupied";
+  // The same cell seen through twice: 0.7 -> 0.61 (still occupied) -> 0.51 (free).
+  const InsertionChanges second =
+      inserter.insert_tracking(one_ray({2.025, 0.025}, true), grid, occupied);
+  EXPECT_TRUE(second.became_free.empty());
+  const InsertionChanges third =
+      inserter.insert_tracking(one_ray({2.025, 0.025}, true), grid, occupied);
+  ASSERT_EQ(third.became_free.size(), 1U);
+  EXPECT_EQ(third.became_free.front(), (Cell{20, 0}));
+  EXPECT_TRUE(third.became_occupied.empty()) << "cell 40 was already occupied";
+}
+
 TEST(ScanInserter, RejectsNonsenseModel) {
   InverseSensorModelOptions options;
   options.hit_probability = 0.3;
