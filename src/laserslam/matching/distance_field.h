@@ -1,0 +1,113 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <memory>
+#include <vector>
+
+#include "laserslam/grid/occupancy_grid.h"
+#include "laserslam/grid/scan_inserter.h"
+#include "laserslam/matching/tiled_layer.h"
+
+namespace laserslam {
+
+struct DistanceFieldOptions {
+  // Distances are kept up to this bound; farther cells read as exactly this far. It bounds the
+  // cost of an update (a new obstacle touches a disc of this radius) and the matcher's reach.
+  double max_distance_m = 0.5;
+  // A cell becomes an obstacle when its occupancy probability reaches occupied_probability and
+  // stops being one when it falls below free_probability (hysteresis: cells on the edge of a
+  // wall, hit by some beams and grazed by others, would otherwise flip at every scan).
+  double occupied_probability = 0.6;
+  double free_probability = 0.45;
+
+  template <typename Visitor>
+  void visit(Visitor& v) {
+    v("max_distance_m", max_distance_m);
+    v("occupied_probability", occupied_probability);
+    v("free_probability", free_probability);
+  }
+  void validate() const;
+};
+
+// For every cell, the Euclidean distance from its centre to the nearest obstacle cell centre of
+// an occupancy grid, clamped at max_distance_m: the likelihood field of Thrun et al.
+// ("Probabilistic Robotics", 6.4) in a form that follows a growing map. Distances are stored as
+// one byte per cell (max_distance / 255 steps, 2 mm at the defaults) in copy-on-write tiles
+// like the grid's, so particle copies share every tile neither of them changed. A new obstacle
+// lowers the distances in its disc; an obstacle that turned free has the blocks around it
+// recomputed from the remaining obstacles (the cells at distance 0).
+class DistanceField {
+ public:
+  using Code = std::uint8_t;
+  static constexpr Code kFar = 255;
+
+  DistanceField(double resolution_m, const DistanceFieldOptions& options);
+  // The field of every obstacle of `grid` (for a fixed map).
+  static DistanceField from_grid(const OccupancyGrid& grid, const DistanceFieldOptions& options);
+
+  double resolution_m() const { return resolution_m_; }
+  double max_distance_m() const { return max_distance_m_; }
+  // Grid values at which a cell becomes an obstacle and below which it stops being one (for
+  // ScanInserter::insert_tracking).
+  CellValue occupied_value() const { return occupied_value_; }
+  CellValue free_value() const { return free_value_; }
+  // Whether a grid value makes a new obstacle (from_grid, tests).
+  bool is_obstacle(CellValue value) const {
+    return value != kUnknownCell && (value & ~kUpdateMarker) >= occupied_value_;
+  }
+  bool is_obstacle_cell(const Cell& cell) const { return code(cell) == 0; }
+
+  // Follows the grid after an insertion that produced `changes`.
+  void update(const InsertionChanges& changes);
+  void add_obstacle(const Cell& cell);
+
+  Code code(const Cell& cell) const { return layer_.value(cell); }
+  double distance_of_code(Code code) const { return code * metres_per_code_; }
+  double distance_m(const Cell& cell) const { return distance_of_code(code(cell)); }
+
+  struct Sample {
+    double distance_m = 0.0;
+    Eigen::Vector2d gradient = Eigen::Vector2d::Zero();  // d distance / d point
+  };
+  // Bilinear interpolation between the four nearest cell centres.
+  Sample sample(const Eigen::Vector2d& point_m) const;
+
+  std::size_t allocated_tile_count() const { return layer_.allocated_tile_count(); }
+  std::size_t unique_tile_bytes() const { return layer_.unique_tile_bytes(); }
+
+ private:
+  struct Offset {
+    int dx = 0;
+    int dy = 0;
+    Code code = kFar;
+  };
+  struct Kernel {
+    int radius_cells = 0;
+    // code_by_offset[|dy| * (radius + 1) + |dx|]: code of a cell at that offset from an obstacle.
+    std::vector<Code> code_by_offset;
+    // The offsets of the disc, nearest first, and where those of each code start.
+    std::vector<Offset> by_distance;
+    std::array<std::size_t, 257> first_with_code{};
+    Code at(int dx, int dy) const {
+      return code_by_offset[static_cast<std::size_t>(std::abs(dy) * (radius_cells + 1) +
+                                                     std::abs(dx))];
+    }
+  };
+  // Distance code of `cell` from the nearest obstacle, knowing that none is nearer than
+  // `at_least` (the ring search stops at the first obstacle).
+  Code nearest_obstacle_code(const Cell& cell, Code at_least) const;
+
+  double resolution_m_ = 0.05;
+  double max_distance_m_ = 0.5;
+  double metres_per_code_ = 0.5 / kFar;
+  CellValue occupied_value_ = kUnknownCell;
+  CellValue free_value_ = kUnknownCell;
+  std::shared_ptr<const Kernel> kernel_;  // shared by every copy
+  TiledLayer<Code> layer_;
+};
+
+}  // namespace laserslam
