@@ -7,5 +7,7 @@ namespace laserslam::cli {
 // One function per subcommand (commands/<name>.cc); each adds itself to the app.
 void add_info_command(CLI::App& app);
 void add_map_command(CLI::App& app);
+void add_slam_command(CLI::App& app);
+void add_localize_command(CLI::App& app);
 
 }  // namespace laserslam::cli

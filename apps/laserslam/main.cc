@@ -1,8 +1,9 @@
 // laserslam: 2D laser SLAM and mapping. One executable, one subcommand per job.
+#include <yaml-cpp/exceptions.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
-#include <yaml-cpp/exceptions.h>
 
 #include "cli.h"
 #include "commands.h"
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "laserslam 0.1.0");
   add_info_command(app);
   add_map_command(app);
+  add_slam_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {
