@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   add_info_command(app);
   add_map_command(app);
   add_slam_command(app);
+  add_localize_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

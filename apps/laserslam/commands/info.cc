@@ -42,26 +42,29 @@ void print_summary(const LogSummary& summary, const CarmenReader* carmen) {
   std::printf("duration: %.3f s (%.6f .. %.6f)\n", summary.duration_s(), summary.first_timestamp_s,
               summary.last_timestamp_s);
   std::printf("messages:\n");
-  for (const auto& [kind, count] : summary.messages) std::printf("  %-10s %zu\n", kind.c_str(), count);
+  for (const auto& [kind, count] : summary.messages)
+    std::printf("  %-10s %zu\n", kind.c_str(), count);
   if (carmen != nullptr) {
     const auto& stats = carmen->statistics();
     std::printf("lines: %zu (comments %zu, unknown %zu, bad %zu)\n", stats.lines,
                 stats.comment_lines, stats.unknown_lines(), stats.bad_lines);
-    for (const auto& [type, count] : stats.messages) std::printf("  %-12s %zu\n", type.c_str(), count);
+    for (const auto& [type, count] : stats.messages)
+      std::printf("  %-12s %zu\n", type.c_str(), count);
     for (const auto& [type, count] : stats.unknown) {
       std::printf("  %-12s %zu (unknown type, skipped)\n", type.c_str(), count);
     }
-    for (const auto& error : stats.first_bad_line_errors) std::printf("  bad line: %s\n", error.c_str());
+    for (const auto& error : stats.first_bad_line_errors)
+      std::printf("  bad line: %s\n", error.c_str());
   }
   for (const auto& [sensor, scans] : summary.scans_by_sensor) {
-    std::printf("scans %s: %zu, %zu beams, %.2f..%.2f deg step %.3f deg, range max %.2f m, "
-                "%.1f%% no-returns\n",
-                sensor.c_str(), scans.scans, scans.beams_max, rad_to_deg(scans.angle_min_rad),
-                rad_to_deg(scans.angle_max_rad), rad_to_deg(scans.angle_increment_rad),
-                scans.range_max_m,
-                scans.total_beams > 0 ? 100.0 * static_cast<double>(scans.no_return_beams) /
-                                            static_cast<double>(scans.total_beams)
-                                      : 0.0);
+    std::printf(
+        "scans %s: %zu, %zu beams, %.2f..%.2f deg step %.3f deg, range max %.2f m, "
+        "%.1f%% no-returns\n",
+        sensor.c_str(), scans.scans, scans.beams_max, rad_to_deg(scans.angle_min_rad),
+        rad_to_deg(scans.angle_max_rad), rad_to_deg(scans.angle_increment_rad), scans.range_max_m,
+        scans.total_beams > 0 ? 100.0 * static_cast<double>(scans.no_return_beams) /
+                                    static_cast<double>(scans.total_beams)
+                              : 0.0);
   }
   std::printf("odometry path length: %.2f m\n", summary.odometry_path_length_m);
   std::printf("logged laser path length: %.2f m\n", summary.laser_path_length_m);

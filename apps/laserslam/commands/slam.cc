@@ -23,6 +23,26 @@ struct SlamArguments {
   ConfigArguments config;
 };
 
+// Passes a source through and keeps its CARMEN statistics (bad lines) when it is done.
+class StatisticsKeeper : public MeasurementSource {
+ public:
+  StatisticsKeeper(std::unique_ptr<MeasurementSource> source, std::shared_ptr<CarmenStatistics> out)
+      : source_(std::move(source)), out_(std::move(out)) {}
+  ~StatisticsKeeper() override {
+    if (const auto* carmen = dynamic_cast<const CarmenReader*>(source_.get()))
+      *out_ = carmen->statistics();
+  }
+  StatisticsKeeper(const StatisticsKeeper&) = delete;
+  StatisticsKeeper& operator=(const StatisticsKeeper&) = delete;
+  std::optional<Measurement> next() override { return source_->next(); }
+  double fraction_consumed() const override { return source_->fraction_consumed(); }
+  std::string name() const override { return source_->name(); }
+
+ private:
+  std::unique_ptr<MeasurementSource> source_;
+  std::shared_ptr<CarmenStatistics> out_;
+};
+
 }  // namespace
 
 void add_slam_command(CLI::App& app) {
@@ -61,22 +81,25 @@ void add_slam_command(CLI::App& app) {
     LogSourceOptions log_options;
     log_options.carmen.skip_bad_lines = arguments->skip_bad_lines;
     log_options.carmen.range_max_override_m = arguments->range_max_m;
-    auto source = open_log(arguments->log, log_options);
+    // The log is read once by the filter and again by the back end and for corrected.log.
+    const std::string log = arguments->log;
+    auto bad_lines = std::make_shared<CarmenStatistics>();
+    const SourceOpener open = [log, log_options,
+                               bad_lines]() -> std::unique_ptr<MeasurementSource> {
+      return std::make_unique<StatisticsKeeper>(open_log(log, log_options), bad_lines);
+    };
+    open();  // fails early on a missing or unreadable log
     prepare_output_directory(arguments->out);
     ProgressReporter progress("slam", "scans", !arguments->quiet);
-    SlamJobResult result = run_slam_job(*source, options, resume, progress.callback());
+    SlamJobResult result = run_slam_job(open, options, resume, progress.callback());
     progress.finish();
     result.metrics.set("peak_rss_mib", static_cast<double>(peak_rss_kib()) / 1024.0);
-    if (const auto* carmen = dynamic_cast<const CarmenReader*>(source.get())) {
-      const auto& stats = carmen->statistics();
-      result.metrics.set("bad_lines", stats.bad_lines);
-      if (stats.bad_lines > 0) {
-        std::fprintf(stderr, "laserslam: warning: skipped %zu bad lines, first: %s\n",
-                     stats.bad_lines, stats.first_bad_line_errors.front().c_str());
-      }
+    result.metrics.set("bad_lines", bad_lines->bad_lines);
+    if (bad_lines->bad_lines > 0) {
+      std::fprintf(stderr, "laserslam: warning: skipped %zu bad lines, first: %s\n",
+                   bad_lines->bad_lines, bad_lines->first_bad_line_errors.front().c_str());
     }
-    auto again = open_log(arguments->log, log_options);
-    write_slam_job_outputs(arguments->out, result, options, again.get());
+    write_slam_job_outputs(arguments->out, result, options, open);
     if (!arguments->quiet) {
       std::printf("%zu scans, %zu updates, %zu resamplings, %.1f s; outputs in %s\n",
                   result.statistics.scans, result.statistics.updates, result.statistics.resamplings,

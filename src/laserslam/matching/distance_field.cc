@@ -7,6 +7,41 @@
 #include "laserslam/common/validate.h"
 
 namespace laserslam {
+namespace {
+
+// Surfaces pack a point in the cell (5 bits per axis, 1/32 cell) and the normal's angle in
+// [0, pi) (6 bits) into 16 bits; 0 means none seen.
+constexpr int kSurfaceSteps = 32;
+constexpr int kNormalSteps = 64;
+constexpr double kPi = 3.14159265358979323846;
+// Each new hit moves a surface a quarter of the way towards it (a running mean of about the
+// last seven hits, so that a wall seen again and again settles where its hits are).
+constexpr double kSurfaceGain = 0.25;
+// Within this many cells of a surface the distance is measured to the surface itself.
+constexpr double kSurfaceReachCells = 3.0;
+// Half the length, in cells, of the piece of wall a surface stands for.
+constexpr double kSurfaceHalfLengthCells = 0.6;
+
+std::uint16_t pack_surface(double fx, double fy, double normal_angle) {
+  const auto q = [](double value, int steps) {
+    return std::clamp(static_cast<int>(std::floor(value * steps)), 0, steps - 1);
+  };
+  const int packed = q(fx, kSurfaceSteps) | (q(fy, kSurfaceSteps) << 5) |
+                     (q(normal_angle / kPi, kNormalSteps) << 10);
+  return static_cast<std::uint16_t>(packed == 0 ? 1 : packed);
+}
+
+double wrap_half_turn(double angle) {  // to [0, pi)
+  double wrapped = std::fmod(angle, kPi);
+  if (wrapped < 0.0) wrapped += kPi;
+  return wrapped >= kPi ? 0.0 : wrapped;
+}
+
+std::uint16_t pack_offset(int dx, int dy) {
+  return static_cast<std::uint16_t>((dx + 128) | ((dy + 128) << 8));
+}
+
+}  // namespace
 namespace {}  // namespace
 
 void DistanceFieldOptions::validate() const {
@@ -17,7 +52,7 @@ void DistanceFieldOptions::validate() const {
 }
 
 DistanceField::DistanceField(double resolution_m, const DistanceFieldOptions& options)
-    : layer_(kFar) {
+    : layer_(kFar), nearest_(0), surfaces_(0) {
   options.validate();
   require_positive(resolution_m, "resolution_m");
   resolution_m_ = resolution_m;
@@ -61,30 +96,58 @@ DistanceField DistanceField::from_grid(const OccupancyGrid& grid,
   DistanceField field(grid.resolution_m(), options);
   const auto bounds = grid.known_bounds();
   if (!bounds) return field;
+  std::vector<Cell> obstacles;
   for (int y = bounds->first.y; y <= bounds->second.y; ++y) {
     for (int x = bounds->first.x; x <= bounds->second.x; ++x) {
-      if (field.is_obstacle(grid.value({x, y}))) field.add_obstacle({x, y});
+      if (field.is_obstacle(grid.value({x, y}))) {
+        field.add_obstacle({x, y});
+        obstacles.push_back({x, y});
+      }
     }
   }
+  // A map read from an image has no hits to learn surfaces from: each obstacle gets the
+  // direction of the wall its neighbours form (principal axes of the obstacle cells around it).
+  for (const Cell& cell : obstacles) {
+    Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+    int count = 0;
+    for (int dy = -2; dy <= 2; ++dy) {
+      for (int dx = -2; dx <= 2; ++dx) {
+        if (!field.is_obstacle_cell({cell.x + dx, cell.y + dy})) continue;
+        scatter += Eigen::Vector2d(dx, dy) * Eigen::Vector2d(dx, dy).transpose();
+        ++count;
+      }
+    }
+    if (count < 3) continue;
+    const double along = 0.5 * std::atan2(2.0 * scatter(0, 1), scatter(0, 0) - scatter(1, 1));
+    field.surfaces_.reserve(cell, cell);
+    field.surfaces_.mutable_value(cell) = pack_surface(0.5, 0.5, wrap_half_turn(along + 0.5 * kPi));
+  }
   return field;
+}
+
+void DistanceField::set(const Cell& cell, const Offset& to_obstacle) {
+  layer_.mutable_value(cell) = to_obstacle.code;
+  nearest_.mutable_value(cell) = pack_offset(to_obstacle.dx, to_obstacle.dy);
 }
 
 void DistanceField::add_obstacle(const Cell& cell) {
   const Kernel& kernel = *kernel_;
   const int r = kernel.radius_cells;
   layer_.reserve({cell.x - r, cell.y - r}, {cell.x + r, cell.y + r});
-  for (int dy = -r; dy <= r; ++dy) {
-    for (int dx = -r; dx <= r; ++dx) {
-      const Code code = kernel.at(dx, dy);
-      if (code == kFar) continue;
-      const Cell target{cell.x + dx, cell.y + dy};
-      // Read first: writing a shared tile copies it, so only real changes may write.
-      if (code < layer_.value(target)) layer_.mutable_value(target) = code;
-    }
+  nearest_.reserve({cell.x - r, cell.y - r}, {cell.x + r, cell.y + r});
+  for (const Offset& offset : kernel.by_distance) {
+    const Cell target{cell.x + offset.dx, cell.y + offset.dy};
+    // Read first: writing a shared tile copies it, so only real changes may write.
+    if (offset.code < layer_.value(target)) set(target, {-offset.dx, -offset.dy, offset.code});
   }
 }
 
-void DistanceField::update(const InsertionChanges& changes) {
+void DistanceField::update(const InsertionChanges& changes,
+                           const std::vector<Eigen::Vector2d>& hits,
+                           const std::vector<float>& normal_angles_rad) {
+  for (std::size_t i = 0; i < hits.size(); ++i) {
+    add_surface_hit(hits[i], i < normal_angles_rad.size() ? normal_angles_rad[i] : std::nanf(""));
+  }
   if (!changes.became_free.empty()) {
     const Kernel& kernel = *kernel_;
     std::vector<Cell> removed;
@@ -93,43 +156,112 @@ void DistanceField::update(const InsertionChanges& changes) {
       layer_.mutable_value(freed) = kFar;
       removed.push_back(freed);
     }
-    // Only cells exactly as far from a removed obstacle as their distance says may have had it as
-    // their nearest one (its Voronoi cell, a thin strip for a wall); they search again, outwards
-    // from their old distance, so the search usually ends at the next cell of the wall.
+    // The cells whose nearest obstacle was removed (its Voronoi cell, a thin strip for a wall)
+    // search again, outwards from their old distance.
     std::vector<std::pair<Cell, Code>> affected;
     for (const Cell& obstacle : removed) {
       for (const Offset& offset : kernel.by_distance) {
         const Cell cell{obstacle.x + offset.dx, obstacle.y + offset.dy};
-        if (offset.code != 0 && layer_.value(cell) == offset.code)
+        if (offset.code != 0 && layer_.value(cell) == offset.code &&
+            nearest_.value(cell) == pack_offset(-offset.dx, -offset.dy)) {
           affected.push_back({cell, offset.code});
+        }
       }
     }
     std::sort(affected.begin(), affected.end());
     affected.erase(std::unique(affected.begin(), affected.end(),
                                [](const auto& a, const auto& b) { return a.first == b.first; }),
                    affected.end());
-    for (const auto& [cell, old_code] : affected) {
-      const Code code = nearest_obstacle_code(cell, old_code);
-      if (code != layer_.value(cell)) layer_.mutable_value(cell) = code;
-    }
-    // A removed obstacle's own cell is now as far as its nearest remaining neighbour.
-    for (const Cell& cell : removed) {
-      const Code code = nearest_obstacle_code(cell, 1);
-      if (code != layer_.value(cell)) layer_.mutable_value(cell) = code;
-    }
+    for (const auto& [cell, old_code] : affected)
+      set(cell, nearest_obstacle_offset(cell, old_code));
+    for (const Cell& cell : removed) set(cell, nearest_obstacle_offset(cell, 1));
   }
   for (const Cell& cell : changes.became_occupied) {
     if (!is_obstacle_cell(cell)) add_obstacle(cell);
   }
 }
 
-DistanceField::Code DistanceField::nearest_obstacle_code(const Cell& cell, Code at_least) const {
+DistanceField::Offset DistanceField::nearest_obstacle_offset(const Cell& cell,
+                                                             Code at_least) const {
   const Kernel& kernel = *kernel_;
   for (std::size_t i = kernel.first_with_code[at_least]; i < kernel.by_distance.size(); ++i) {
     const Offset& offset = kernel.by_distance[i];
-    if (layer_.value({cell.x + offset.dx, cell.y + offset.dy}) == 0) return offset.code;
+    if (layer_.value({cell.x + offset.dx, cell.y + offset.dy}) == 0) return offset;
   }
-  return kFar;
+  return {0, 0, kFar};
+}
+
+std::optional<Cell> DistanceField::nearest_obstacle(const Cell& cell) const {
+  if (layer_.value(cell) == kFar) return std::nullopt;
+  const std::uint16_t packed = nearest_.value(cell);
+  return Cell{cell.x + (packed & 0xFF) - 128, cell.y + (packed >> 8) - 128};
+}
+
+void DistanceField::add_surface_hit(const Eigen::Vector2d& point_m, float normal_angle_rad) {
+  const Eigen::Vector2d in_cells = point_m / resolution_m_;
+  const Cell cell{static_cast<int>(std::floor(in_cells.x())),
+                  static_cast<int>(std::floor(in_cells.y()))};
+  const double fx = in_cells.x() - cell.x;
+  const double fy = in_cells.y() - cell.y;
+  const bool has_normal = std::isfinite(normal_angle_rad);
+  const std::uint16_t old = surfaces_.value(cell);
+  std::uint16_t packed = 0;
+  if (old == 0) {
+    if (!has_normal) return;
+    packed = pack_surface(fx, fy, wrap_half_turn(normal_angle_rad));
+  } else {
+    const double ox = ((old & 31) + 0.5) / kSurfaceSteps;
+    const double oy = (((old >> 5) & 31) + 0.5) / kSurfaceSteps;
+    const double angle = ((old >> 10) + 0.5) / kNormalSteps * kPi;
+    double new_angle = angle;
+    if (has_normal) {
+      new_angle =
+          wrap_half_turn(angle + kSurfaceGain * std::remainder(normal_angle_rad - angle, kPi));
+    }
+    packed = pack_surface(ox + kSurfaceGain * (fx - ox), oy + kSurfaceGain * (fy - oy), new_angle);
+  }
+  if (packed == old) return;
+  surfaces_.reserve(cell, cell);
+  surfaces_.mutable_value(cell) = packed;
+}
+
+std::optional<DistanceField::Surface> DistanceField::surface(const Cell& obstacle) const {
+  const std::uint16_t packed = surfaces_.value(obstacle);
+  if (packed == 0) return std::nullopt;
+  Surface surface;
+  surface.point = {(obstacle.x + ((packed & 31) + 0.5) / kSurfaceSteps) * resolution_m_,
+                   (obstacle.y + (((packed >> 5) & 31) + 0.5) / kSurfaceSteps) * resolution_m_};
+  const double angle = ((packed >> 10) + 0.5) / kNormalSteps * kPi;
+  surface.normal = {std::cos(angle), std::sin(angle)};
+  return surface;
+}
+
+DistanceField::Sample DistanceField::sample_surface(const Eigen::Vector2d& point_m) const {
+  const Cell cell{static_cast<int>(std::floor(point_m.x() / resolution_m_)),
+                  static_cast<int>(std::floor(point_m.y() / resolution_m_))};
+  const Code code = layer_.value(cell);
+  if (distance_of_code(code) > kSurfaceReachCells * resolution_m_) return sample(point_m);
+  const std::uint16_t offset = nearest_.value(cell);
+  const Cell obstacle{cell.x + (offset & 0xFF) - 128, cell.y + (offset >> 8) - 128};
+  const std::optional<Surface> s = surface(obstacle);
+  if (!s) return sample(point_m);
+  const Eigen::Vector2d v = point_m - s->point;
+  const Eigen::Vector2d tangent(-s->normal.y(), s->normal.x());
+  const double across = s->normal.dot(v);
+  const double along = tangent.dot(v);
+  const double beyond = std::abs(along) - kSurfaceHalfLengthCells * resolution_m_;
+  Sample result;
+  if (beyond <= 0.0) {
+    result.distance_m = std::abs(across);
+    result.gradient = across >= 0.0 ? s->normal : Eigen::Vector2d(-s->normal);
+  } else {
+    result.distance_m = std::hypot(across, beyond);
+    result.gradient =
+        (across * s->normal + beyond * (along >= 0.0 ? tangent : Eigen::Vector2d(-tangent))) /
+        std::max(result.distance_m, 1e-12);
+  }
+  if (result.distance_m > max_distance_m_) return {max_distance_m_, Eigen::Vector2d::Zero()};
+  return result;
 }
 
 DistanceField::Sample DistanceField::sample(const Eigen::Vector2d& point_m) const {

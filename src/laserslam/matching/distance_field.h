@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "laserslam/grid/occupancy_grid.h"
@@ -34,12 +35,17 @@ struct DistanceFieldOptions {
 };
 
 // For every cell, the Euclidean distance from its centre to the nearest obstacle cell centre of
-// an occupancy grid, clamped at max_distance_m: the likelihood field of Thrun et al.
-// ("Probabilistic Robotics", 6.4) in a form that follows a growing map. Distances are stored as
-// one byte per cell (max_distance / 255 steps, 2 mm at the defaults) in copy-on-write tiles
-// like the grid's, so particle copies share every tile neither of them changed. A new obstacle
-// lowers the distances in its disc; an obstacle that turned free has the blocks around it
-// recomputed from the remaining obstacles (the cells at distance 0).
+// an occupancy grid, clamped at max_distance_m, and which obstacle that is: the likelihood field
+// of Thrun et al. ("Probabilistic Robotics", 6.4) in a form that follows a growing map. Each
+// obstacle cell also keeps where in the cell its surface lies and which way it faces (running
+// means of the hits and of the wall normals seen in the scans), so that near a wall the
+// distance is measured to the wall itself, not to a cell centre up to half a cell away.
+//
+// Distance codes take one byte per cell (max_distance / 255 steps, 2 mm at the defaults), the
+// nearest obstacle two, the surface two; all in copy-on-write tiles like the grid's, so
+// particle copies share every tile neither of them changed. A new obstacle lowers the
+// distances in its disc; an obstacle that turned free has the cells that were nearest to it
+// search again (outwards, so the search ends at the next cell of the same wall).
 class DistanceField {
  public:
   using Code = std::uint8_t;
@@ -61,9 +67,20 @@ class DistanceField {
   }
   bool is_obstacle_cell(const Cell& cell) const { return code(cell) == 0; }
 
-  // Follows the grid after an insertion that produced `changes`.
-  void update(const InsertionChanges& changes);
+  // Follows the grid after an insertion that produced `changes`. `hits` are the scan's end
+  // points (map frame) with the angle of the surface normal at each (map frame, NaN unknown).
+  void update(const InsertionChanges& changes, const std::vector<Eigen::Vector2d>& hits = {},
+              const std::vector<float>& normal_angles_rad = {});
   void add_obstacle(const Cell& cell);
+
+  // Where the surface of an obstacle cell lies: a point on it and its unit normal.
+  struct Surface {
+    Eigen::Vector2d point = Eigen::Vector2d::Zero();
+    Eigen::Vector2d normal = Eigen::Vector2d::UnitX();
+  };
+  std::optional<Surface> surface(const Cell& obstacle) const;
+  // The obstacle cell nearest to `cell` (cell-centre distance), if one is within reach.
+  std::optional<Cell> nearest_obstacle(const Cell& cell) const;
 
   Code code(const Cell& cell) const { return layer_.value(cell); }
   double distance_of_code(Code code) const { return code * metres_per_code_; }
@@ -73,11 +90,18 @@ class DistanceField {
     double distance_m = 0.0;
     Eigen::Vector2d gradient = Eigen::Vector2d::Zero();  // d distance / d point
   };
-  // Bilinear interpolation between the four nearest cell centres.
+  // Bilinear interpolation between the four nearest cell centres (smooth, for coarse matching).
   Sample sample(const Eigen::Vector2d& point_m) const;
+  // Distance to the surface of the nearest obstacle, measured to a segment of about a cell
+  // along the wall through the surface point (point-to-line within the cell, growing past the
+  // end of a wall); the bilinear sample where no surface is known or nothing is near.
+  Sample sample_surface(const Eigen::Vector2d& point_m) const;
 
   std::size_t allocated_tile_count() const { return layer_.allocated_tile_count(); }
-  std::size_t unique_tile_bytes() const { return layer_.unique_tile_bytes(); }
+  std::size_t unique_tile_bytes() const {
+    return layer_.unique_tile_bytes() + nearest_.unique_tile_bytes() +
+           surfaces_.unique_tile_bytes();
+  }
 
  private:
   struct Offset {
@@ -97,9 +121,11 @@ class DistanceField {
                                                      std::abs(dx))];
     }
   };
-  // Distance code of `cell` from the nearest obstacle, knowing that none is nearer than
-  // `at_least` (the ring search stops at the first obstacle).
-  Code nearest_obstacle_code(const Cell& cell, Code at_least) const;
+  // The nearest obstacle of `cell`, knowing that none is nearer than `at_least` (the ring search
+  // stops at the first obstacle); its code is kFar when none is within reach.
+  Offset nearest_obstacle_offset(const Cell& cell, Code at_least) const;
+  void set(const Cell& cell, const Offset& to_obstacle);
+  void add_surface_hit(const Eigen::Vector2d& point_m, float normal_angle_rad);
 
   double resolution_m_ = 0.05;
   double max_distance_m_ = 0.5;
@@ -107,7 +133,10 @@ class DistanceField {
   CellValue occupied_value_ = kUnknownCell;
   CellValue free_value_ = kUnknownCell;
   std::shared_ptr<const Kernel> kernel_;  // shared by every copy
-  TiledLayer<Code> layer_;
+  TiledLayer<Code> layer_;                // distance codes
+  TiledLayer<std::uint16_t>
+      nearest_;  // offset to the nearest obstacle: (dx + 128) | (dy + 128) << 8
+  TiledLayer<std::uint16_t> surfaces_;  // packed surface of obstacle cells (0: none seen)
 };
 
 }  // namespace laserslam

@@ -56,7 +56,8 @@ const ScanMatcherOptions& validated(const ScanMatcherOptions& options) {
 }
 }  // namespace
 
-ScanMatcher::KernelTable::KernelTable(double sigma_m, double outlier_weight) {
+ScanMatcher::KernelTable::KernelTable(double sigma_m, double outlier_weight, bool to_surfaces)
+    : surface(to_surfaces) {
   // Beyond 6 sigma e < 2e-8: every term is flat there.
   constexpr int kEntries = 2048;
   step_m = 6.0 * sigma_m / (kEntries - 1);
@@ -73,8 +74,8 @@ ScanMatcher::KernelTable::KernelTable(double sigma_m, double outlier_weight) {
 
 ScanMatcher::ScanMatcher(const ScanMatcherOptions& options)
     : options_(validated(options)),
-      fine_(options.sigma_m, options.outlier_weight),
-      coarse_(options.sigma_m * options.coarse_sigma_factor, options.outlier_weight) {}
+      fine_(options.sigma_m, options.outlier_weight, true),
+      coarse_(options.sigma_m * options.coarse_sigma_factor, options.outlier_weight, false) {}
 
 double ScanMatcher::cost(const DistanceField& field, const std::vector<Eigen::Vector2d>& points,
                          const Eigen::Vector3d& pose, const KernelTable& table) const {
@@ -83,7 +84,9 @@ double ScanMatcher::cost(const DistanceField& field, const std::vector<Eigen::Ve
   double total = 0.0;
   for (const auto& l : points) {
     const Eigen::Vector2d p(c * l.x() - s * l.y() + pose.x(), s * l.x() + c * l.y() + pose.y());
-    total += KernelTable::at(table.cost, field.sample(p).distance_m * table.inverse_step);
+    const double d =
+        table.surface ? field.sample_surface(p).distance_m : field.sample(p).distance_m;
+    total += KernelTable::at(table.cost, d * table.inverse_step);
   }
   return total;
 }
@@ -97,7 +100,8 @@ ScanMatcher::Linearization ScanMatcher::linearize(const DistanceField& field,
   Linearization result;
   for (const auto& l : points) {
     const Eigen::Vector2d rotated(c * l.x() - s * l.y(), s * l.x() + c * l.y());
-    const DistanceField::Sample sample = field.sample(rotated + pose.head<2>());
+    const Eigen::Vector2d p = rotated + pose.head<2>();
+    const DistanceField::Sample sample = table.surface ? field.sample_surface(p) : field.sample(p);
     const double d = sample.distance_m;
     const double index = d * table.inverse_step;
     result.cost += KernelTable::at(table.cost, index);

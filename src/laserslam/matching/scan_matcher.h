@@ -93,7 +93,8 @@ class ScanMatcher {
     std::vector<double> cost;
     std::vector<double> weight;
     std::vector<double> likelihood;
-    KernelTable(double sigma_m, double outlier_weight);
+    bool surface = false;  // distances to wall surfaces (fine) or between cell centres (coarse)
+    KernelTable(double sigma_m, double outlier_weight, bool to_surfaces);
     static double at(const std::vector<double>& row, double index) {
       const auto i = static_cast<std::size_t>(index);
       if (i + 1 >= row.size()) return row.back();

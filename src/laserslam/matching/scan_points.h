@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "laserslam/grid/range_data.h"
 #include "laserslam/sensors/laser_scan.h"
 
 namespace laserslam {
@@ -25,5 +26,10 @@ struct ScanPointsOptions {
 // The end points a scan matcher aligns: hits up to max_range_m, thinned, in the base frame
 // (LaserScan::laser_offset applied), so that a matched pose is the base pose.
 std::vector<Eigen::Vector2d> scan_points(const LaserScan& scan, const ScanPointsOptions& options);
+
+// The angle (laser frame, in [0, pi)) of the surface normal at each hit that make_range_data
+// keeps with `options`, in the same order: across the line through the neighbouring beams' end
+// points where they continue the surface, else along the beam (a surface facing the sensor).
+std::vector<float> hit_normal_angles(const LaserScan& scan, const RangeDataOptions& options);
 
 }  // namespace laserslam

@@ -81,8 +81,7 @@ LogSummary summarize_log(MeasurementSource& source, const ProgressCallback& prog
     }
     if (progress && (++count % 256) == 0) progress({count, 0, source.fraction_consumed()});
   }
-  summary.odometry_path_length_m =
-      odometry.last ? odometry.length_m : scan_odometry.length_m;
+  summary.odometry_path_length_m = odometry.last ? odometry.length_m : scan_odometry.length_m;
   summary.laser_path_length_m = laser.length_m;
   return summary;
 }

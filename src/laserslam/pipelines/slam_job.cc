@@ -21,10 +21,11 @@ const char* motion_source_name(MotionSource source) {
 
 void SlamJobOptions::validate() const {
   validate_nested(slam, "slam");
+  validate_nested(refinement, "refinement");
   validate_nested(map_export, "map_export");
 }
 
-SlamJobResult run_slam_job(MeasurementSource& source, const SlamJobOptions& options,
+SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& options,
                            const std::optional<SlamState>& resume,
                            const ProgressCallback& progress) {
   options.validate();
@@ -48,57 +49,61 @@ SlamJobResult run_slam_job(MeasurementSource& source, const SlamJobOptions& opti
   }
   Rbpf filter(options.slam, std::move(start));
   SlamJobResult result;
-  std::optional<Pose2> latest_odometry;
-  std::size_t scans_without_odometry = 0;
-  std::size_t other_laser_scans = 0;
-  while (auto measurement = source.next()) {
-    if (const auto* odometry = std::get_if<Odometry>(&*measurement)) {
-      latest_odometry = odometry->pose;
-      continue;
-    }
-    const auto* scan = std::get_if<LaserScan>(&*measurement);
-    if (scan == nullptr) continue;
-    if (laser.empty()) laser = scan->sensor;
-    if (scan->sensor != laser) {
-      ++other_laser_scans;
-      continue;
-    }
-    const std::optional<Pose2> odometry =
-        scan->odometry_pose ? scan->odometry_pose : latest_odometry;
-    if (with_odometry && !odometry) {
-      // Odometry may start a little after the laser; scans before it cannot be placed.
-      ++scans_without_odometry;
-      continue;
-    }
-    filter.add_scan(*scan, odometry);
-    if (odometry) result.odometry.push_back({scan->timestamp_s, *odometry});
+  const auto source = open();
+  ScanStream stream(*source, laser, with_odometry);
+  while (auto item = stream.next()) {
+    filter.add_scan(*item->scan, item->odometry);
+    result.filter_trajectory.push_back({item->scan->timestamp_s, Pose2()});
+    if (item->odometry) result.odometry.push_back({item->scan->timestamp_s, *item->odometry});
     if (progress && filter.statistics().scans % 16 == 0) {
-      progress({filter.statistics().scans, 0, source.fraction_consumed()});
+      progress({filter.statistics().scans, 0, source->fraction_consumed()});
     }
   }
+  laser = stream.laser();
   if (filter.statistics().scans == 0) {
-    if (scans_without_odometry > 0) {
-      throw InputError(source.name(), 0, "odometry",
+    if (stream.scans_without_odometry() > 0) {
+      throw InputError(source->name(), 0, "odometry",
                        "log has laser scans but no odometry; run without odometry with --set "
                        "slam.motion_source=none");
     }
-    if (resume && other_laser_scans > 0) {
+    if (resume && stream.other_laser_scans() > 0) {
       throw InputError(
-          source.name(), 0, laser,
+          source->name(), 0, laser,
           "log holds no scans of laser '" + laser + "', which the resumed map was built from");
     }
-    throw InputError(source.name(), 0, "", "log holds no laser scans");
+    throw InputError(source->name(), 0, "", "log holds no laser scans");
+  }
+  const double filter_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  const RbpfStatistics& statistics = filter.statistics();
+  result.statistics = statistics;
+  result.filter_trajectory = filter.trajectory();
+  if (!with_odometry) result.odometry.clear();
+
+  Trajectory run = result.filter_trajectory;
+  OccupancyGrid grid = filter.best().grid;
+  RefinementResult refinement;
+  if (options.refinement.enabled) {
+    RefinementInput input;
+    input.trajectory = result.filter_trajectory;
+    input.odometry = result.odometry;
+    for (const NeffSample& update : statistics.neff) input.map_scans.push_back(update.scan);
+    input.laser = laser;
+    input.with_odometry = with_odometry;
+    refinement =
+        refine_trajectory(open, input, filter.best().field, options.slam, options.refinement);
+    if (refinement.passes > 0) {
+      run = refinement.trajectory;
+      grid = std::move(refinement.grid);
+    }
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
 
-  const RbpfStatistics& statistics = filter.statistics();
-  result.statistics = statistics;
-  const Trajectory run = filter.trajectory();
   if (resume) result.trajectory = resume->trajectory;
   result.trajectory.insert(result.trajectory.end(), run.begin(), run.end());
   SlamState& state = result.state;
-  state.grid = filter.best().grid;
+  state.grid = std::move(grid);
   state.pose = run.back().pose;
   state.odometry = filter.last_odometry();
   if (!with_odometry) state.odometry.reset();
@@ -117,11 +122,15 @@ SlamJobResult run_slam_job(MeasurementSource& source, const SlamJobOptions& opti
   metrics.set("fallback_proposals", statistics.fallback_proposals);
   metrics.set("degenerate_matches", statistics.degenerate_matches);
   metrics.set("tracked_scans", statistics.tracked_scans);
-  metrics.set("scans_without_odometry", scans_without_odometry);
-  metrics.set("other_laser_scans", other_laser_scans);
+  metrics.set("scans_without_odometry", stream.scans_without_odometry());
+  metrics.set("other_laser_scans", stream.other_laser_scans());
   metrics.set("resumed", resume.has_value());
   metrics.set("motion_source", motion_source_name(options.slam.motion_source));
   metrics.set("laser_sensor", laser);
+  metrics.set("refinement_passes", refinement.passes);
+  metrics.set("refinement_constraints", refinement.constraints);
+  metrics.set("refinement_chi2_before", refinement.chi_squared_before);
+  metrics.set("refinement_chi2_after", refinement.chi_squared_after);
   double neff_min = 1e300;
   double neff_sum = 0.0;
   for (const NeffSample& sample : statistics.neff) {
@@ -131,6 +140,7 @@ SlamJobResult run_slam_job(MeasurementSource& source, const SlamJobOptions& opti
   metrics.set("neff_min", neff_min);
   metrics.set("neff_mean", neff_sum / static_cast<double>(statistics.neff.size()));
   metrics.set("neff_final", statistics.neff.back().neff);
+  metrics.set("filter_time_s", filter_s);
   metrics.set("wall_time_s", wall_s);
   metrics.set("scans_per_second", static_cast<double>(statistics.scans) / std::max(wall_s, 1e-9));
   metrics.set("trajectory_length_m", path_length_m(run));
@@ -141,11 +151,12 @@ SlamJobResult run_slam_job(MeasurementSource& source, const SlamJobOptions& opti
 }
 
 void write_slam_job_outputs(const std::filesystem::path& directory, const SlamJobResult& result,
-                            const SlamJobOptions& options, MeasurementSource* log_again) {
+                            const SlamJobOptions& options, const SourceOpener& open) {
   write_map(directory, result.state.grid,
             {{&result.odometry, {60, 120, 220}, 1}, {&result.trajectory, {220, 30, 30}, 1}},
             options.map_export);
   write_tum(directory / "trajectory.tum", result.trajectory);
+  write_tum(directory / "filter_trajectory.tum", result.filter_trajectory);
   {
     AtomicFile neff(directory / "neff.csv");
     neff.stream() << "scan,timestamp_s,neff,resampled\n";
@@ -158,16 +169,16 @@ void write_slam_job_outputs(const std::filesystem::path& directory, const SlamJo
     neff.commit();
   }
   write_slam_state(directory / "state.lss", result.state);
-  if (log_again != nullptr) {
-    // This run's scans follow the earlier runs' in the trajectory.
-    const std::size_t first = result.trajectory.size() - result.statistics.scans;
-    std::size_t index = first;
+  if (open) {
+    // The log as it is, with this run's scans at their corrected poses (earlier runs' first).
+    const auto source = open();
+    const bool with_odometry = options.slam.motion_source == MotionSource::kOdometry;
+    std::size_t index = result.trajectory.size() - result.statistics.scans;
     CarmenWriter writer(directory / "corrected.log");
     writer.write_comment("laserslam slam: scans of laser " + result.state.laser_sensor +
                          " at their corrected poses; odometry as logged");
-    const bool with_odometry = options.slam.motion_source == MotionSource::kOdometry;
     std::optional<Pose2> latest_odometry;
-    while (auto measurement = log_again->next()) {
+    while (auto measurement = source->next()) {
       if (const auto* odometry = std::get_if<Odometry>(&*measurement))
         latest_odometry = odometry->pose;
       if (auto* scan = std::get_if<LaserScan>(&*measurement);

@@ -13,6 +13,7 @@ namespace {
 
 constexpr std::uint64_t kStreamsPerUpdate = std::uint64_t{1} << 24U;
 constexpr std::uint64_t kResamplingStream = kStreamsPerUpdate - 1;
+constexpr std::uint64_t kInitialStream = std::uint64_t{1} << 62U;
 
 ScanMatcherOptions tracking_options(const RbpfOptions& options) {
   ScanMatcherOptions tracking = options.matcher;
@@ -69,6 +70,9 @@ Rbpf::Rbpf(const RbpfOptions& options, RbpfStart start)
   if (start_.grid && start_.grid->resolution_m() != options_.grid.resolution_m) {
     throw ConfigError("grid.resolution_m", "differs from the resolution of the starting map");
   }
+  if (start_.fixed_map && !start_.grid) {
+    throw ConfigError("grid", "localization needs a map");
+  }
 }
 
 Rbpf::~Rbpf() = default;
@@ -97,18 +101,29 @@ void Rbpf::create_particles(const Pose2& pose) {
       start_.grid ? DistanceField::from_grid(grid, options_.distance_field)
                   : DistanceField(options_.grid.resolution_m, options_.distance_field);
   particles_.assign(options_.particles, Particle(grid, field));
-  for (Particle& particle : particles_) {
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    Particle& particle = particles_[i];
     particle.pose = pose;
+    if (start_.initial_sigma != Eigen::Vector3d::Zero()) {
+      Rng rng = make_rng(options_.seed, kInitialStream + i);
+      particle.pose =
+          sample_gaussian(pose, start_.initial_sigma.cwiseAbs2().asDiagonal().toDenseMatrix(), rng);
+    }
     particle.log_weight = -std::log(static_cast<double>(particles_.size()));
   }
 }
 
-void Rbpf::insert(Particle& particle, const LaserScan& scan) const {
-  const RangeData data =
-      make_range_data(scan, particle.pose * scan.laser_offset, options_.range_data);
+void Rbpf::insert(Particle& particle, const LaserScan& scan,
+                  const std::vector<float>& normals) const {
+  const Pose2 laser_pose = particle.pose * scan.laser_offset;
+  const RangeData data = make_range_data(scan, laser_pose, options_.range_data);
   const InsertionChanges changes = inserter_.insert_tracking(
       data, particle.grid, particle.field.occupied_value(), particle.field.free_value());
-  particle.field.update(changes);
+  std::vector<float> map_normals(normals.size());
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    map_normals[i] = static_cast<float>(normals[i] + laser_pose.theta());
+  }
+  particle.field.update(changes, data.hits, map_normals);
 }
 
 Pose2 Rbpf::constant_velocity_step(double timestamp_s) const {
@@ -144,7 +159,7 @@ bool Rbpf::add_scan(const LaserScan& scan, const std::optional<Pose2>& odometry)
     if (!start_.grid) {
       // A fresh map: the first scan is the map. Inserted once and shared by every particle.
       policy_.should_update(Pose2(), scan.timestamp_s);
-      insert(particles_.front(), scan);
+      insert(particles_.front(), scan, hit_normal_angles(scan, options_.range_data));
       particles_.front().history = std::make_shared<TrajectoryNode>(0, pose, nullptr);
       std::fill(particles_.begin() + 1, particles_.end(), particles_.front());
       last_odometry_ = with_odometry ? odometry.value_or(pose) : pose;
@@ -226,9 +241,10 @@ void Rbpf::update(const LaserScan& scan, const std::vector<Eigen::Vector2d>& poi
   if (resampling) resample();
   statistics_.neff.push_back({statistics_.scans - 1, scan.timestamp_s, neff, resampling});
   // Maps are updated after resampling, so that dropped particles cost nothing.
+  const std::vector<float> normals = hit_normal_angles(scan, options_.range_data);
   for_each_particle([&](std::size_t i) {
     Particle& particle = particles_[i];
-    insert(particle, scan);
+    if (!start_.fixed_map) insert(particle, scan, normals);
     particle.history = std::make_shared<TrajectoryNode>(ordinal, particle.pose, particle.history);
   });
   ++statistics_.updates;

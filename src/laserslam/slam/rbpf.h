@@ -92,6 +92,11 @@ struct RbpfStart {
   std::optional<Pose2> pose;  // absent: the first odometry pose (identity without odometry)
   std::optional<OccupancyGrid> grid;
   std::optional<Pose2> odometry;
+  // Localization (Monte Carlo localization with the same proposal): `grid` is a fixed map that
+  // is never written, so memory does not grow with the log.
+  bool fixed_map = false;
+  // Spread of the particles around `pose` at the start (x, y, theta standard deviations).
+  Eigen::Vector3d initial_sigma = Eigen::Vector3d::Zero();
 };
 
 struct NeffSample {
@@ -150,7 +155,7 @@ class Rbpf {
   void update(const LaserScan& scan, const std::vector<Eigen::Vector2d>& points,
               const Pose2& motion, const Pose2& matched_motion);
   void resample();
-  void insert(Particle& particle, const LaserScan& scan) const;
+  void insert(Particle& particle, const LaserScan& scan, const std::vector<float>& normals) const;
   Pose2 track(const LaserScan& scan, const std::vector<Eigen::Vector2d>& points,
               const Pose2& predicted);
   Pose2 constant_velocity_step(double timestamp_s) const;

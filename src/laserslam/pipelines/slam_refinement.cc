@@ -1,0 +1,150 @@
+#include "laserslam/pipelines/slam_refinement.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "laserslam/common/error.h"
+#include "laserslam/common/validate.h"
+#include "laserslam/slam/pose_graph.h"
+
+namespace laserslam {
+namespace {
+
+struct ScanMatchConstraint {
+  bool valid = false;
+  Pose2 pose;
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+};
+
+// Calls visit(index, scan) for the scans of this run, in order; fails when the log has changed.
+template <typename Visitor>
+void for_each_scan(const SourceOpener& open, const RefinementInput& input, Visitor&& visit) {
+  auto source = open();
+  ScanStream stream(*source, input.laser, input.with_odometry);
+  std::size_t index = 0;
+  while (auto item = stream.next()) {
+    if (index >= input.trajectory.size() ||
+        item->scan->timestamp_s != input.trajectory[index].timestamp_s) {
+      throw InputError(source->name(), 0, input.laser, "log changed while it was being mapped");
+    }
+    visit(index++, *item->scan);
+  }
+  if (index != input.trajectory.size()) {
+    throw InputError(source->name(), 0, input.laser, "log changed while it was being mapped");
+  }
+}
+
+}  // namespace
+
+void RefinementOptions::validate() const {
+  require_in_range(passes, 1, 20, "passes");
+  require_positive(matching_information_scale, "matching_information_scale");
+  require_in_range(min_match_score, 0.0, 1.0, "min_match_score");
+  require_non_negative(translation_sigma_per_m, "translation_sigma_per_m");
+  require_non_negative(rotation_sigma_per_rad, "rotation_sigma_per_rad");
+  require_non_negative(rotation_sigma_per_m, "rotation_sigma_per_m");
+  require_positive(translation_sigma_floor_m, "translation_sigma_floor_m");
+  require_positive(rotation_sigma_floor_rad, "rotation_sigma_floor_rad");
+}
+
+RefinementResult refine_trajectory(const SourceOpener& open, const RefinementInput& input,
+                                   const DistanceField& final_field, const RbpfOptions& slam,
+                                   const RefinementOptions& options,
+                                   const ProgressCallback& progress) {
+  options.validate();
+  const std::size_t n = input.trajectory.size();
+  const ScanMatcher matcher(slam.matcher);
+  const ScanInserter inserter(slam.sensor_model);
+  tbb::task_arena arena(slam.threads == 0 ? tbb::task_arena::automatic
+                                          : static_cast<int>(slam.threads));
+  std::vector<bool> in_map(n, false);
+  for (const std::size_t scan : input.map_scans) {
+    if (scan < n) in_map[scan] = true;
+  }
+  RefinementResult result;
+  result.trajectory = input.trajectory;
+  DistanceField field = final_field;
+  for (int pass = 0; pass < options.passes; ++pass) {
+    // Scan-to-map constraints, matched in parallel in batches (the scans are re-read, not kept).
+    std::vector<ScanMatchConstraint> constraints(n);
+    std::vector<LaserScan> batch;
+    std::vector<std::size_t> batch_index;
+    const auto flush = [&] {
+      arena.execute([&] {
+        tbb::parallel_for(std::size_t{0}, batch.size(), [&](std::size_t k) {
+          const std::size_t i = batch_index[k];
+          const auto points = scan_points(batch[k], slam.points);
+          const ScanMatch match = matcher.match(field, points, result.trajectory[i].pose);
+          if (!match.valid || match.score < options.min_match_score) return;
+          constraints[i] = {true, match.pose,
+                            options.matching_information_scale * match.information};
+        });
+      });
+      batch.clear();
+      batch_index.clear();
+    };
+    for_each_scan(open, input, [&](std::size_t index, const LaserScan& scan) {
+      batch.push_back(scan);
+      batch_index.push_back(index);
+      if (batch.size() == 256) flush();
+    });
+    flush();
+
+    PoseGraph graph;
+    for (const auto& stamped : result.trajectory) graph.add_node(stamped.pose);
+    for (std::size_t i = 1; i < n; ++i) {
+      const Pose2 motion =
+          input.with_odometry
+              ? Pose2::between(input.odometry[i - 1].pose, input.odometry[i].pose)
+              : Pose2::between(input.trajectory[i - 1].pose, input.trajectory[i].pose);
+      const double distance = motion.translation().norm();
+      const double turn = std::abs(motion.theta());
+      const double st2 = std::pow(options.translation_sigma_floor_m, 2) +
+                         std::pow(options.translation_sigma_per_m * distance, 2);
+      const double sr2 = std::pow(options.rotation_sigma_floor_rad, 2) +
+                         std::pow(options.rotation_sigma_per_rad * turn, 2) +
+                         std::pow(options.rotation_sigma_per_m * distance, 2);
+      graph.add_relative(i - 1, i, motion,
+                         Eigen::Vector3d(1.0 / st2, 1.0 / st2, 1.0 / sr2).asDiagonal());
+    }
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!constraints[i].valid) continue;
+      graph.add_absolute(i, constraints[i].pose, constraints[i].information);
+      ++count;
+    }
+    if (count == 0) break;  // nothing to refine against; keep the filter's trajectory
+    result.constraints = count;
+    result.chi_squared_before = graph.chi_squared();
+    graph.optimize(10);
+    result.chi_squared_after = graph.chi_squared();
+    for (std::size_t i = 0; i < n; ++i) result.trajectory[i].pose = graph.poses()[i];
+    ++result.passes;
+
+    // The map again, from the map scans at their refined poses.
+    OccupancyGrid grid(slam.grid);
+    DistanceField rebuilt(slam.grid.resolution_m, slam.distance_field);
+    for_each_scan(open, input, [&](std::size_t index, const LaserScan& scan) {
+      if (!in_map[index]) return;
+      const Pose2 laser_pose = result.trajectory[index].pose * scan.laser_offset;
+      const RangeData data = make_range_data(scan, laser_pose, slam.range_data);
+      const InsertionChanges changes =
+          inserter.insert_tracking(data, grid, rebuilt.occupied_value(), rebuilt.free_value());
+      std::vector<float> normals = hit_normal_angles(scan, slam.range_data);
+      for (float& angle : normals) angle = static_cast<float>(angle + laser_pose.theta());
+      rebuilt.update(changes, data.hits, normals);
+    });
+    result.grid = std::move(grid);
+    field = std::move(rebuilt);
+    if (progress)
+      progress(
+          {static_cast<std::size_t>(pass + 1), static_cast<std::size_t>(options.passes), -1.0});
+  }
+  if (result.passes == 0) result.grid = OccupancyGrid(slam.grid);
+  return result;
+}
+
+}  // namespace laserslam
