@@ -239,10 +239,17 @@ ScanMatch ScanMatcher::match(const DistanceField& field, const std::vector<Eigen
   result.log_likelihood = -lin.cost;
   result.score = lin.score;
   Eigen::Vector3d inverse_values;
+  Eigen::Vector3d constrained_values;
   for (int k = 0; k < 3; ++k) {
-    if (eigen.values[k] < options_.degeneracy_ratio * largest) ++result.degenerate_directions;
+    const bool degenerate = eigen.values[k] < options_.degeneracy_ratio * largest;
+    if (degenerate) ++result.degenerate_directions;
     inverse_values[k] = 1.0 / std::max(eigen.values[k], 1e-12 * largest);
+    constrained_values[k] = degenerate ? 0.0 : eigen.values[k];
   }
+  const Eigen::Matrix3d unscale = eigen.scale.inverse();
+  result.constrained_information = unscale.transpose() * eigen.vectors *
+                                   constrained_values.asDiagonal() * eigen.vectors.transpose() *
+                                   unscale;
   result.covariance = eigen.scale * eigen.vectors * inverse_values.asDiagonal() *
                       eigen.vectors.transpose() * eigen.scale.transpose();
   return result;

@@ -50,6 +50,9 @@ struct ScanMatch {
   // variance is huge rather than the pose sliding along them.
   Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
+  // The information without its degenerate directions: what the scan really says (the rest is
+  // wall-quantisation noise that a corridor would otherwise pass off as a constraint).
+  Eigen::Matrix3d constrained_information = Eigen::Matrix3d::Zero();
   int degenerate_directions = 0;
   double log_likelihood = 0.0;  // sum over points of log(exp(-d²/2σ²) + outlier_weight)
   double score = 0.0;           // mean of exp(-d²/2σ²) over points, in [0, 1]

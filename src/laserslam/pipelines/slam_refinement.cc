@@ -80,7 +80,7 @@ RefinementResult refine_trajectory(const SourceOpener& open, const RefinementInp
           const ScanMatch match = matcher.match(field, points, result.trajectory[i].pose);
           if (!match.valid || match.score < options.min_match_score) return;
           constraints[i] = {true, match.pose,
-                            options.matching_information_scale * match.information};
+                            options.matching_information_scale * match.constrained_information};
         });
       });
       batch.clear();

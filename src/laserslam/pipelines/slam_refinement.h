@@ -21,13 +21,13 @@ struct RefinementOptions {
   int passes = 2;
   // Scale on the matcher's information (neighbouring beams are not independent); with the
   // matcher's defaults about 2-3 cm of standard deviation per scan.
-  double matching_information_scale = 0.05;
+  double matching_information_scale = 0.1;
   double min_match_score = 0.3;  // weaker matches add no constraint
   // Odometry between consecutive scans: sigma² = floor² + (per_m · distance)² (+ per_rad ·
   // turn for rotation). Without odometry the filter's own motion takes its place.
   double translation_sigma_per_m = 0.05;
-  double rotation_sigma_per_rad = 0.05;
-  double rotation_sigma_per_m = 0.02;
+  double rotation_sigma_per_rad = 0.5;
+  double rotation_sigma_per_m = 0.1;
   double translation_sigma_floor_m = 0.002;
   double rotation_sigma_floor_rad = 0.002;
 

@@ -76,7 +76,7 @@ ProposalDraw Proposal::draw(const DistanceField& field, const std::vector<Eigen:
   const double prior_log_normaliser =
       -0.5 * std::log(std::pow(2.0 * std::numbers::pi, 3) * prior.covariance.determinant());
   // Laplace approximation of likelihood × prior around the scan-match mode: where to sample.
-  const Eigen::Matrix3d likelihood_information = gain * match.information;
+  const Eigen::Matrix3d likelihood_information = gain * match.constrained_information;
   const Eigen::Matrix3d expected_covariance =
       (likelihood_information + prior_information).inverse();
   const Pose2 centre = offset(
