@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "laserslam/common/validate.h"
+#include "laserslam/slam/resampling.h"
 
 namespace laserslam {
 namespace {
@@ -230,15 +231,16 @@ void Rbpf::update(const LaserScan& scan, const std::vector<Eigen::Vector2d>& poi
   // Sec. V: resample only when it falls below the threshold).
   double sum = 0.0;
   for (const Particle& particle : particles_) sum += std::exp(particle.log_weight - max_log_weight);
-  double sum_squares = 0.0;
-  for (Particle& particle : particles_) {
+  std::vector<double> weights(particles_.size());
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    Particle& particle = particles_[i];
     particle.log_weight = particle.log_weight - max_log_weight - std::log(sum);
-    sum_squares += std::exp(2.0 * particle.log_weight);
+    weights[i] = std::exp(particle.log_weight);
   }
-  const double neff = 1.0 / sum_squares;
+  const double neff = effective_sample_size(weights);
   const bool resampling =
       neff < options_.resample_threshold * static_cast<double>(particles_.size());
-  if (resampling) resample();
+  if (resampling) resample(weights);
   statistics_.neff.push_back({statistics_.scans - 1, scan.timestamp_s, neff, resampling});
   // Maps are updated after resampling, so that dropped particles cost nothing.
   const std::vector<float> normals = hit_normal_angles(scan, options_.range_data);
@@ -250,21 +252,14 @@ void Rbpf::update(const LaserScan& scan, const std::vector<Eigen::Vector2d>& poi
   ++statistics_.updates;
 }
 
-void Rbpf::resample() {
-  // Low-variance (systematic) resampling (Thrun et al., "Probabilistic Robotics", Table 4.4).
+void Rbpf::resample(const std::vector<double>& weights) {
   Rng rng = make_rng(options_.seed, statistics_.updates * kStreamsPerUpdate + kResamplingStream);
-  const std::size_t n = particles_.size();
-  const double step = 1.0 / static_cast<double>(n);
-  const double start = uniform01(rng) * step;
   std::vector<Particle> selected;
-  selected.reserve(n);
-  std::size_t index = 0;
-  double cumulative = std::exp(particles_[0].log_weight);
-  for (std::size_t m = 0; m < n; ++m) {
-    const double u = start + static_cast<double>(m) * step;
-    while (u > cumulative && index + 1 < n) cumulative += std::exp(particles_[++index].log_weight);
+  selected.reserve(particles_.size());
+  // Copies share every map tile and the path (copy-on-write): no map is copied here.
+  for (const std::size_t index : low_variance_resample(weights, rng)) {
     selected.push_back(particles_[index]);
-    selected.back().log_weight = -std::log(static_cast<double>(n));
+    selected.back().log_weight = -std::log(static_cast<double>(particles_.size()));
   }
   particles_ = std::move(selected);
   ++statistics_.resamplings;

@@ -154,7 +154,7 @@ class Rbpf {
   void create_particles(const Pose2& pose);
   void update(const LaserScan& scan, const std::vector<Eigen::Vector2d>& points,
               const Pose2& motion, const Pose2& matched_motion);
-  void resample();
+  void resample(const std::vector<double>& weights);
   void insert(Particle& particle, const LaserScan& scan, const std::vector<float>& normals) const;
   Pose2 track(const LaserScan& scan, const std::vector<Eigen::Vector2d>& points,
               const Pose2& predicted);
