@@ -121,8 +121,9 @@ std::optional<std::pair<Cell, Cell>> OccupancyGrid::known_bounds() const {
   Cell high{std::numeric_limits<int>::min(), std::numeric_limits<int>::min()};
   for (int ty = 0; ty < tiles_high_; ++ty) {
     for (int tx = 0; tx < tiles_wide_; ++tx) {
-      const auto& tile = tiles_[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_wide_) +
-                                static_cast<std::size_t>(tx)];
+      const auto& tile =
+          tiles_[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_wide_) +
+                 static_cast<std::size_t>(tx)];
       if (!tile) continue;
       for (int i = 0; i < kTileSize * kTileSize; ++i) {
         if ((*tile)[static_cast<std::size_t>(i)] == kUnknownCell) continue;
@@ -138,14 +139,22 @@ std::optional<std::pair<Cell, Cell>> OccupancyGrid::known_bounds() const {
 }
 
 std::size_t OccupancyGrid::allocated_tile_count() const {
-  return static_cast<std::size_t>(
-      std::count_if(tiles_.begin(), tiles_.end(), [](const auto& tile) { return tile != nullptr; }));
+  return static_cast<std::size_t>(std::count_if(tiles_.begin(), tiles_.end(),
+                                                [](const auto& tile) { return tile != nullptr; }));
 }
 
 std::size_t OccupancyGrid::unique_tile_bytes() const {
   std::size_t bytes = 0;
   for (const auto& tile : tiles_) {
     if (tile && tile.use_count() == 1) bytes += sizeof(Tile);
+  }
+  return bytes;
+}
+
+double OccupancyGrid::shared_tile_bytes() const {
+  double bytes = 0.0;
+  for (const auto& tile : tiles_) {
+    if (tile) bytes += static_cast<double>(sizeof(Tile)) / static_cast<double>(tile.use_count());
   }
   return bytes;
 }

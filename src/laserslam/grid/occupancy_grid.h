@@ -66,10 +66,14 @@ class OccupancyGrid {
   std::size_t allocated_tile_count() const;
   // Tiles shared with another grid count once per grid; bytes of cell storage owned uniquely.
   std::size_t unique_tile_bytes() const;
+  // Bytes of cell storage, each tile's divided by the number of grids sharing it: summed over
+  // copies, the memory the copies hold together.
+  double shared_tile_bytes() const;
 
  private:
   std::size_t tile_slot(int tile_x, int tile_y) const {
-    return static_cast<std::size_t>(tile_y - tile_origin_.y) * static_cast<std::size_t>(tiles_wide_) +
+    return static_cast<std::size_t>(tile_y - tile_origin_.y) *
+               static_cast<std::size_t>(tiles_wide_) +
            static_cast<std::size_t>(tile_x - tile_origin_.x);
   }
   bool has_tile_slot(int tile_x, int tile_y) const {

@@ -98,6 +98,10 @@ class DistanceField {
   Sample sample_surface(const Eigen::Vector2d& point_m) const;
 
   std::size_t allocated_tile_count() const { return layer_.allocated_tile_count(); }
+  double shared_tile_bytes() const {
+    return layer_.shared_tile_bytes() + nearest_.shared_tile_bytes() +
+           surfaces_.shared_tile_bytes();
+  }
   std::size_t unique_tile_bytes() const {
     return layer_.unique_tile_bytes() + nearest_.unique_tile_bytes() +
            surfaces_.unique_tile_bytes();

@@ -67,6 +67,9 @@ class TiledLayer {
   std::size_t allocated_tile_count() const;
   // Bytes of tiles this layer holds alone (shared tiles are not counted).
   std::size_t unique_tile_bytes() const;
+  // Bytes of tiles, each divided by the number of layers sharing it: summed over copies, the
+  // memory the copies hold together.
+  double shared_tile_bytes() const;
   // Calls visit(tile_x, tile_y, tile) for every allocated tile.
   template <typename Visitor>
   void for_each_tile(Visitor&& visit) const {
@@ -151,6 +154,15 @@ template <typename Value>
 std::size_t TiledLayer<Value>::unique_tile_bytes() const {
   std::size_t bytes = 0;
   for (const auto& t : tiles_) bytes += (t && t.use_count() == 1) ? sizeof(Tile) : 0;
+  return bytes;
+}
+
+template <typename Value>
+double TiledLayer<Value>::shared_tile_bytes() const {
+  double bytes = 0.0;
+  for (const auto& t : tiles_) {
+    if (t) bytes += static_cast<double>(sizeof(Tile)) / static_cast<double>(t.use_count());
+  }
   return bytes;
 }
 
