@@ -126,6 +126,7 @@ int main(int argc, char** argv) {
   for (const Benchmark& benchmark : kBenchmarks) {
     if (!names.empty() && std::find(names.begin(), names.end(), benchmark.name) == names.end())
       continue;
+    std::fflush(stdout);  // or the child inherits the buffered header
     const pid_t child = ::fork();
     if (child == 0) {
       int code = 1;
@@ -139,6 +140,9 @@ int main(int argc, char** argv) {
     }
     int status = 0;
     ::waitpid(child, &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      std::printf("%-6s failed (status %d)\n", benchmark.name, status);
+    }
   }
   return 0;
 }
