@@ -49,7 +49,8 @@ TEST(SlamCommand, MapsARealLogSegmentWithinTheBenchmarkError) {
   write_segment(log, 0, kScans / 2, dir / "first.log");
   write_segment(log, kScans / 2, kScans, dir / "second.log");
 
-  const auto slam = run_cli({"slam", "--log", (dir / "segment.log").string(), "--out",
+  const auto slam = run_cli({"slam", "--log", (dir / "segment.log").string(), "--config",
+                             (testing::source_dir() / "configs" / "slam.yaml").string(), "--out",
                              (dir / "out").string(), "--particles", "4", "--quiet"});
   ASSERT_EQ(slam.exit_code, 0) << slam.error;
   for (const char* file : {"map.pgm", "map.yaml", "map.png", "trajectory.tum", "corrected.log",
