@@ -153,6 +153,53 @@ TEST(Proposal, UntrustedMatchFallsBackToTheMotionModel) {
   EXPECT_LT((draw.pose.translation() - Eigen::Vector2d(60.5, 60.0)).norm(), 0.3);
 }
 
+TEST(Proposal, InAFeaturelessCorridorTheMotionPriorBoundsTheAxis) {
+  // Along a corridor the scan says nothing: draws must spread as the odometry prior does there
+  // (not collapse onto wall-quantisation noise), and stay tight across it.
+  const SyntheticWorld world = SyntheticWorld::corridor(60.0, 2.05);
+  ScanGeometry geometry;
+  geometry.range_max_m = 8.0;
+  OccupancyGrid grid;
+  DistanceField field(0.05, {});
+  const ScanInserter inserter;
+  for (int i = 0; i <= 80; ++i) {  // the walls mapped densely, nothing else in reach
+    const Pose2 pose(-9.5 + 0.25 * i, 0.1 * std::sin(i), 0.05 * std::cos(i));
+    const LaserScan scan =
+        world.scan(pose, geometry, 0.01, 100 + static_cast<std::uint64_t>(i), 0.0);
+    field.update(inserter.insert_tracking(make_range_data(scan, pose, {}), grid,
+                                          field.occupied_value(), field.free_value()));
+  }
+  const Pose2 truth(0.5, 0.1, 0.02);
+  const auto points = scan_points(world.scan(truth, geometry, 0.01, 11, 0.0), {});
+  const ScanMatcher matcher;
+  const Proposal proposal({}, matcher);
+  const MotionModel motion_model;
+  const Pose2 previous = truth * Pose2(-0.5, 0.0, 0.0);
+  const Pose2 motion(0.5, 0.0, 0.0);
+  const PoseGaussian prior = motion_model.predict(previous, motion);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sum_squares = Eigen::Vector3d::Zero();
+  const int n = 200;
+  for (int i = 0; i < n; ++i) {
+    Rng rng = make_rng(21, static_cast<std::uint64_t>(i));
+    const ProposalDraw draw =
+        proposal.draw(field, points, previous, prior, motion, motion_model, prior.mean, rng);
+    ASSERT_TRUE(draw.from_scan_match);
+    ASSERT_EQ(draw.match.degenerate_directions, 1);
+    const Eigen::Vector3d d(draw.pose.x() - truth.x(), draw.pose.y() - truth.y(),
+                            normalize_angle(draw.pose.theta() - truth.theta()));
+    sum += d;
+    sum_squares += d.cwiseAbs2();
+  }
+  const Eigen::Vector3d mean = sum / n;
+  const Eigen::Vector3d spread = (sum_squares / n - mean.cwiseAbs2()).cwiseSqrt();
+  const double prior_along = std::sqrt(prior.covariance(0, 0));
+  EXPECT_GT(spread.x(), 0.6 * prior_along) << "along: the prior's spread, " << prior_along;
+  EXPECT_LT(spread.x(), 1.5 * prior_along);
+  EXPECT_LT(spread.y(), 0.3 * spread.x()) << "across: held by the walls";
+  EXPECT_LT(std::abs(mean.y()), 0.01);
+}
+
 TEST(Proposal, RejectsNonsenseOptions) {
   const ScanMatcher matcher;
   ProposalOptions options;
