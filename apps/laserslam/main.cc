@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
   add_map_command(app);
   add_scenarios_command(app);
   add_sim_command(app);
+  add_slam_command(app);
+  add_localize_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

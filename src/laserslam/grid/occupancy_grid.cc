@@ -151,4 +151,12 @@ std::size_t OccupancyGrid::unique_tile_bytes() const {
   return bytes;
 }
 
+double OccupancyGrid::shared_tile_bytes() const {
+  double bytes = 0.0;
+  for (const auto& tile : tiles_) {
+    if (tile) bytes += static_cast<double>(sizeof(Tile)) / static_cast<double>(tile.use_count());
+  }
+  return bytes;
+}
+
 }  // namespace laserslam

@@ -76,6 +76,9 @@ class OccupancyGrid {
   std::size_t allocated_tile_count() const;
   // Tiles shared with another grid count once per grid; bytes of cell storage owned uniquely.
   std::size_t unique_tile_bytes() const;
+  // Bytes of cell storage, each tile's divided by the number of grids sharing it: summed over
+  // copies, the memory the copies hold together.
+  double shared_tile_bytes() const;
 
  private:
   std::size_t tile_slot(int tile_x, int tile_y) const {

@@ -1,0 +1,111 @@
+// laserslam slam --log FILE --out DIR: particle-filter SLAM (map, trajectory, statistics).
+#include <cstdio>
+
+#include "cli.h"
+#include "commands.h"
+#include "laserslam/io/atomic_file.h"
+#include "laserslam/io/log_source.h"
+#include "laserslam/pipelines/slam_job.h"
+
+namespace laserslam::cli {
+namespace {
+
+struct SlamArguments {
+  std::string log;
+  std::string out;
+  std::string resume;
+  std::size_t particles = 0;  // 0: from the options
+  std::size_t threads = 0;
+  bool no_odometry = false;
+  bool skip_bad_lines = false;
+  double range_max_m = 0.0;
+  bool quiet = false;
+  ConfigArguments config;
+};
+
+// Passes a source through and keeps its CARMEN statistics (bad lines) when it is done.
+class StatisticsKeeper : public MeasurementSource {
+ public:
+  StatisticsKeeper(std::unique_ptr<MeasurementSource> source, std::shared_ptr<CarmenStatistics> out)
+      : source_(std::move(source)), out_(std::move(out)) {}
+  ~StatisticsKeeper() override {
+    if (const auto* carmen = dynamic_cast<const CarmenReader*>(source_.get()))
+      *out_ = carmen->statistics();
+  }
+  StatisticsKeeper(const StatisticsKeeper&) = delete;
+  StatisticsKeeper& operator=(const StatisticsKeeper&) = delete;
+  std::optional<Measurement> next() override { return source_->next(); }
+  double fraction_consumed() const override { return source_->fraction_consumed(); }
+  std::string name() const override { return source_->name(); }
+
+ private:
+  std::unique_ptr<MeasurementSource> source_;
+  std::shared_ptr<CarmenStatistics> out_;
+};
+
+}  // namespace
+
+void add_slam_command(CLI::App& app) {
+  auto arguments = std::make_shared<SlamArguments>();
+  CLI::App* command = app.add_subcommand(
+      "slam",
+      "Particle-filter SLAM from a log: map.pgm/yaml/png, trajectory.tum, corrected.log, "
+      "state.lss, neff.csv, metrics.json");
+  command->add_option("--log", arguments->log, "Laser log (CARMEN, plain or .gz)")->required();
+  command->add_option("--out", arguments->out, "Output folder")->required();
+  command->add_option("--resume", arguments->resume,
+                      "Continue the map of an earlier run (its output folder, holding state.lss)");
+  CLI::Option* particles = command->add_option(
+      "--particles", arguments->particles, "Number of particles (same as --set slam.particles=N)");
+  CLI::Option* threads = command->add_option(
+      "--threads", arguments->threads, "Worker threads, 0 = all cores (never changes the result)");
+  command->add_flag("--no-odometry", arguments->no_odometry,
+                    "Ignore odometry: constant-velocity guess plus scan matching "
+                    "(same as --set slam.motion_source=none)");
+  command->add_option("--range-max", arguments->range_max_m,
+                      "Treat readings at or beyond this range as no-returns");
+  command->add_flag("--skip-bad-lines", arguments->skip_bad_lines,
+                    "Count malformed lines and go on instead of stopping");
+  command->add_flag("--quiet", arguments->quiet, "No progress output");
+  arguments->config.add_to(*command);
+  command->callback([arguments, particles, threads] {
+    SlamJobOptions options = arguments->config.load(SlamJobOptions{});
+    if (particles->count() > 0) options.slam.particles = arguments->particles;
+    if (threads->count() > 0) options.slam.threads = arguments->threads;
+    if (arguments->no_odometry) options.slam.motion_source = MotionSource::kNone;
+    options.validate();
+    std::optional<SlamState> resume;
+    if (!arguments->resume.empty()) {
+      resume = read_slam_state(std::filesystem::path(arguments->resume) / "state.lss");
+    }
+    LogSourceOptions log_options;
+    log_options.carmen.skip_bad_lines = arguments->skip_bad_lines;
+    log_options.carmen.range_max_override_m = arguments->range_max_m;
+    // The log is read once by the filter and again by the back end and for corrected.log.
+    const std::string log = arguments->log;
+    auto bad_lines = std::make_shared<CarmenStatistics>();
+    const SourceOpener open = [log, log_options,
+                               bad_lines]() -> std::unique_ptr<MeasurementSource> {
+      return std::make_unique<StatisticsKeeper>(open_log(log, log_options), bad_lines);
+    };
+    open();  // fails early on a missing or unreadable log
+    prepare_output_directory(arguments->out);
+    ProgressReporter progress("slam", "scans", !arguments->quiet);
+    SlamJobResult result = run_slam_job(open, options, resume, progress.callback());
+    progress.finish();
+    result.metrics.set("peak_rss_mib", static_cast<double>(peak_rss_kib()) / 1024.0);
+    result.metrics.set("bad_lines", bad_lines->bad_lines);
+    if (bad_lines->bad_lines > 0) {
+      std::fprintf(stderr, "laserslam: warning: skipped %zu bad lines, first: %s\n",
+                   bad_lines->bad_lines, bad_lines->first_bad_line_errors.front().c_str());
+    }
+    write_slam_job_outputs(arguments->out, result, options, open);
+    if (!arguments->quiet) {
+      std::printf("%zu scans, %zu updates, %zu resamplings, %.1f s; outputs in %s\n",
+                  result.statistics.scans, result.statistics.updates, result.statistics.resamplings,
+                  result.metrics.number("wall_time_s"), arguments->out.c_str());
+    }
+  });
+}
+
+}  // namespace laserslam::cli
