@@ -8,5 +8,7 @@ namespace laserslam::cli {
 void add_eval_command(CLI::App& app);
 void add_info_command(CLI::App& app);
 void add_map_command(CLI::App& app);
+void add_scenarios_command(CLI::App& app);
+void add_sim_command(CLI::App& app);
 
 }  // namespace laserslam::cli

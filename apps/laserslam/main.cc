@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   add_eval_command(app);
   add_info_command(app);
   add_map_command(app);
+  add_scenarios_command(app);
+  add_sim_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {
