@@ -10,5 +10,7 @@ void add_info_command(CLI::App& app);
 void add_map_command(CLI::App& app);
 void add_scenarios_command(CLI::App& app);
 void add_sim_command(CLI::App& app);
+void add_slam_command(CLI::App& app);
+void add_localize_command(CLI::App& app);
 
 }  // namespace laserslam::cli
