@@ -11,6 +11,7 @@
 #include "laserslam/io/image_file.h"
 #include "laserslam/io/map_yaml.h"
 #include "laserslam/io/marker_file.h"
+#include "laserslam/io/number_format.h"
 #include "laserslam/io/options_yaml.h"
 #include "laserslam/io/tum_file.h"
 #include "laserslam/sim/world_file.h"

@@ -12,6 +12,7 @@
 #include "laserslam/io/carmen_writer.h"
 #include "laserslam/io/image_file.h"
 #include "laserslam/io/map_yaml.h"
+#include "laserslam/io/number_format.h"
 
 namespace laserslam {
 namespace {
