@@ -122,9 +122,21 @@ Pose2 Rbpf::constant_velocity_step(double timestamp_s) const {
   return {step.x() * ratio, step.y() * ratio, step.theta() * ratio};
 }
 
+std::vector<Eigen::Vector2d> Rbpf::matchable(const std::vector<Eigen::Vector2d>& points,
+                                             const OccupancyGrid& grid, const Pose2& pose) const {
+  if (!options_.match_observed_only) return points;
+  std::vector<Eigen::Vector2d> observed;
+  observed.reserve(points.size());
+  for (const Eigen::Vector2d& point : points) {
+    if (grid.is_known(grid.cell_of(pose * point))) observed.push_back(point);
+  }
+  return observed;
+}
+
 Pose2 Rbpf::track(const LaserScan& scan, const std::vector<Eigen::Vector2d>& points,
                   const Pose2& predicted) {
-  const ScanMatch match = tracking_matcher_.match(best().field, points, predicted);
+  const ScanMatch match =
+      tracking_matcher_.match(best().field, matchable(points, best().grid, predicted), predicted);
   const bool trusted = match.valid && match.score >= options_.proposal.min_match_score;
   if (trusted) ++statistics_.tracked_scans;
   const Pose2 pose = trusted ? match.pose : predicted;
@@ -197,8 +209,9 @@ void Rbpf::update(const LaserScan& scan, const std::vector<Eigen::Vector2d>& poi
     const Particle& particle = particles_[i];
     const PoseGaussian prior = motion_model_.predict(particle.pose, motion);
     // Each particle's match starts where tracking found the scan, relative to the particle.
-    draws[i] = proposal_.draw(particle.field, points, particle.pose, prior, motion, motion_model_,
-                              particle.pose * matched_motion, rng);
+    const Pose2 guess = particle.pose * matched_motion;
+    draws[i] = proposal_.draw(particle.field, matchable(points, particle.grid, guess),
+                              particle.pose, prior, motion, motion_model_, guess, rng);
   });
   double max_log_weight = -1e300;
   for (std::size_t i = 0; i < particles_.size(); ++i) {

@@ -51,6 +51,11 @@ struct RbpfOptions {
   // Scans between updates at their tracked poses; false: the last update's pose plus odometry
   // (what GMapping reports).
   bool refine_between_updates = true;
+  // Match only the scan points that land in observed cells of the particle's map at the
+  // predicted pose: where the map ends (a corridor ahead, a room seen through a door) the
+  // nearest mapped wall is not what the beam hit, and scoring it pulls the pose back towards
+  // the mapped part (the map shrinks along a corridor). Off: every point is matched (GMapping).
+  bool match_observed_only = false;
   GridOptions grid;             // delta
   RangeDataOptions range_data;  // maxUrange
   InverseSensorModelOptions sensor_model;
@@ -73,6 +78,7 @@ struct RbpfOptions {
     v("no_odometry_linear_window_m", no_odometry_linear_window_m);
     v("no_odometry_angular_window_rad", no_odometry_angular_window_rad);
     v("refine_between_updates", refine_between_updates);
+    v("match_observed_only", match_observed_only);
     v("grid", grid);
     v("range_data", range_data);
     v("sensor_model", sensor_model);
@@ -153,6 +159,10 @@ class Rbpf {
   void insert(Particle& particle, const LaserScan& scan) const;
   Pose2 track(const LaserScan& scan, const std::vector<Eigen::Vector2d>& points,
               const Pose2& predicted);
+  // `points` without those landing in unobserved cells of `grid` at `pose`, when
+  // match_observed_only is set (else `points` as they are).
+  std::vector<Eigen::Vector2d> matchable(const std::vector<Eigen::Vector2d>& points,
+                                         const OccupancyGrid& grid, const Pose2& pose) const;
   Pose2 constant_velocity_step(double timestamp_s) const;
   template <typename Body>
   void for_each_particle(Body&& body);
