@@ -134,7 +134,10 @@ TEST(StepOdometry, WeinbergStepLengthAfterCalibration) {
     const double t = k / kRate;
     odometry.update(sample(t, Attitude{}, vertical_at(walk, t), rng2));
   }
-  const double per_step = odometry.distance_m() / static_cast<double>(odometry.detector().steps());
+  const double per_step =
+      odometry.step_distance_m() / static_cast<double>(odometry.detector().steps());
+  // Between steps the position runs on at the last step's speed, for at most one step.
+  EXPECT_NEAR(odometry.distance_m(), odometry.step_distance_m(), 0.7);
   EXPECT_NEAR(per_step, 0.7, 0.03);
 }
 

@@ -33,12 +33,24 @@ Odometry StepOdometry::update(const ImuSample& sample) {
       sample.orientation.value_or(Eigen::Quaterniond::Identity());
   const double yaw = Attitude::from_quaternion(orientation).yaw_rad;
   const double dt = started_ ? sample.timestamp_s - current_.timestamp_s : 0.0;
-  const std::optional<Step> step = detector_.update(sample);
+  last_step_ = detector_.update(sample);
+  const std::optional<Step>& step = last_step_;
   double advance_m = 0.0;
   if (options_.mode == StepOdometryMode::kFixedSpeed) {
     if (detector_.walking() && dt > 0.0) advance_m = options_.walking_speed_mps * dt;
   } else if (step) {
-    advance_m = weinberg_step_length_m(step->acceleration_range_mps2, options_.weinberg_k);
+    const double length =
+        weinberg_step_length_m(step->acceleration_range_mps2, options_.weinberg_k);
+    step_distance_m_ += length;
+    advance_m = step_distance_m_ - distance_m_;  // corrects the prediction since the last step
+    // A step longer than 2 s apart from the previous one starts a new walk: no speed yet.
+    const double interval = last_step_s_ ? sample.timestamp_s - *last_step_s_ : 0.0;
+    step_interval_s_ =
+        interval >= options_.detector.min_step_interval_s && interval <= 2.0 ? interval : 0.0;
+    step_speed_mps_ = step_interval_s_ > 0.0 ? length / step_interval_s_ : 0.0;
+    last_step_s_ = sample.timestamp_s;
+  } else if (last_step_s_ && dt > 0.0 && sample.timestamp_s - *last_step_s_ <= step_interval_s_) {
+    advance_m = step_speed_mps_ * dt;
   }
   const Eigen::Vector2d position =
       current_.pose.translation() + advance_m * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));

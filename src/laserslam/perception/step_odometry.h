@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -40,6 +41,9 @@ struct StepOdometryOptions {
 
 // Odometry for a walking person from the IMU alone: position integrated along the IMU heading,
 // heading = IMU yaw. Feed every IMU sample; the pose is the odometry at that sample's time.
+// Step-length mode: a step is only known once it is complete, so between steps the position
+// moves on at the last step's speed (for at most one step period), and each detected step
+// corrects the distance to the sum of the step lengths: no staircase, no lost distance.
 class StepOdometry {
  public:
   explicit StepOdometry(const StepOdometryOptions& options);
@@ -48,14 +52,23 @@ class StepOdometry {
 
   const Odometry& current() const { return current_; }
   const StepDetector& detector() const { return detector_; }
+  // The step completed by the last update(), if any.
+  const std::optional<Step>& last_step() const { return last_step_; }
   double distance_m() const { return distance_m_; }
+  // Step-length mode: the sum of the detected steps' lengths.
+  double step_distance_m() const { return step_distance_m_; }
 
  private:
   StepOdometryOptions options_;
   StepDetector detector_;
   Odometry current_;
+  std::optional<Step> last_step_;
   bool started_ = false;
   double distance_m_ = 0.0;
+  double step_distance_m_ = 0.0;
+  std::optional<double> last_step_s_;
+  double step_interval_s_ = 0.0;
+  double step_speed_mps_ = 0.0;
 };
 
 double weinberg_step_length_m(double acceleration_range_mps2, double k);
