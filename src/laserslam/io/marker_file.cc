@@ -1,5 +1,8 @@
 #include "laserslam/io/marker_file.h"
 
+#include <map>
+
+#include "laserslam/common/error.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/line_reader.h"
 #include "laserslam/io/number_format.h"
@@ -21,14 +24,37 @@ void write_markers(const std::filesystem::path& path, const std::vector<Referenc
 std::vector<ReferenceMarker> read_markers(const std::filesystem::path& path) {
   LineReader reader(path.string());
   std::vector<ReferenceMarker> markers;
+  std::map<std::string, Eigen::Vector2d, std::less<>> surveyed;
   while (const auto line = reader.next_line()) {
     const TextFields fields(*line, reader.path(), reader.line_number());
     if (fields.size() == 0 || fields[0].front() == '#') continue;
-    fields.require_exactly(4, "id x_m y_m timestamp_s");
     ReferenceMarker marker;
     marker.id = std::string(fields[0]);
+    if (fields.size() == 2) {
+      // A later pass of a surveyed marker.
+      const auto known = surveyed.find(marker.id);
+      if (known == surveyed.end()) {
+        std::string names;
+        for (const auto& [id, position] : surveyed) names += (names.empty() ? "" : ", ") + id;
+        throw InputError(reader.path(), reader.line_number(), marker.id,
+                         "unknown marker id: no earlier line surveys it (surveyed: " +
+                             (names.empty() ? std::string("none") : names) + ")");
+      }
+      marker.position_m = known->second;
+      marker.timestamp_s = fields.number(1, "timestamp_s");
+      markers.push_back(marker);
+      continue;
+    }
+    fields.require_exactly(4, "id x_m y_m timestamp_s");
     marker.position_m = {fields.number(1, "x_m"), fields.number(2, "y_m")};
     marker.timestamp_s = fields.number(3, "timestamp_s");
+    const auto [known, inserted] = surveyed.emplace(marker.id, marker.position_m);
+    if (!inserted && (known->second - marker.position_m).norm() > 1e-6) {
+      throw InputError(reader.path(), reader.line_number(), marker.id,
+                       "surveyed again at a different position (" +
+                           format_number(known->second.x()) + ", " +
+                           format_number(known->second.y()) + " before)");
+    }
     markers.push_back(marker);
   }
   return markers;
