@@ -11,6 +11,9 @@ void add_map_command(CLI::App& app);
 void add_scenarios_command(CLI::App& app);
 void add_sim_command(CLI::App& app);
 void add_slam_command(CLI::App& app);
+void add_headslam_command(CLI::App& app);
+void add_experiment_command(CLI::App& app);
+void add_demo_command(CLI::App& app);
 void add_localize_command(CLI::App& app);
 
 }  // namespace laserslam::cli

@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
   add_scenarios_command(app);
   add_sim_command(app);
   add_slam_command(app);
+  add_headslam_command(app);
+  add_experiment_command(app);
+  add_demo_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

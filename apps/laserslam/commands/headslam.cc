@@ -1,0 +1,86 @@
+// laserslam headslam --log LASER.log --imu IMU.log --out DIR: helmet SLAM for a walking person.
+#include <cstdio>
+
+#include "cli.h"
+#include "commands.h"
+#include "laserslam/io/atomic_file.h"
+#include "laserslam/io/log_source.h"
+#include "laserslam/io/marker_file.h"
+#include "laserslam/pipelines/headslam_outputs.h"
+#include "laserslam/pipelines/headslam_presets.h"
+
+namespace laserslam::cli {
+namespace {
+
+struct HeadSlamArguments {
+  std::string log;
+  std::string imu;
+  std::string out;
+  std::string markers;
+  std::string preset = "paper";
+  std::size_t particles = 0;
+  std::size_t threads = 0;
+  bool quiet = false;
+  ConfigArguments config;
+};
+
+}  // namespace
+
+void add_headslam_command(CLI::App& app) {
+  auto arguments = std::make_shared<HeadSlamArguments>();
+  CLI::App* command = app.add_subcommand(
+      "headslam",
+      "Helmet SLAM for a walking person (laser + IMU on the head): map.pgm/yaml/png, "
+      "trajectory.tum, markers.csv, marker_errors.png, metrics.json");
+  command->add_option("--log", arguments->log, "Laser log (CARMEN, plain or .gz)")->required();
+  command
+      ->add_option("--imu", arguments->imu,
+                   "IMU log (CARMEN IMU lines with orientation, plain or .gz)")
+      ->required();
+  command->add_option("--out", arguments->out, "Output folder")->required();
+  command->add_option("--markers", arguments->markers,
+                      "Surveyed markers: 'id x_m y_m timestamp_s' per pass (or 'id timestamp_s' "
+                      "for a later pass); errors at them go to markers.csv and metrics.json");
+  command->add_option("--preset", arguments->preset,
+                      "Built-in settings under --config/--set: 'paper' (the helmet paper's "
+                      "GMapping settings, = configs/headslam.yaml) or 'laserslam' (ours, = "
+                      "configs/headslam-laserslam.yaml)");
+  CLI::Option* particles = command->add_option(
+      "--particles", arguments->particles, "Number of particles (same as --set slam.particles=N)");
+  CLI::Option* threads = command->add_option(
+      "--threads", arguments->threads, "Worker threads, 0 = all cores (never changes the result)");
+  command->add_flag("--quiet", arguments->quiet, "No progress output");
+  arguments->config.add_to(*command);
+  command->callback([arguments, particles, threads] {
+    HeadSlamOptions options = arguments->config.load(headslam_preset(arguments->preset));
+    if (particles->count() > 0) options.slam.particles = arguments->particles;
+    if (threads->count() > 0) options.slam.threads = arguments->threads;
+    options.validate();
+    auto laser = open_log(arguments->log);
+    auto imu = open_log(arguments->imu);
+    std::vector<ReferenceMarker> markers;
+    if (!arguments->markers.empty()) markers = read_markers(arguments->markers);
+    prepare_output_directory(arguments->out);
+    ProgressReporter progress("headslam", "scans", !arguments->quiet);
+    HeadSlamResult result = run_headslam({laser.get(), imu.get()}, options, progress.callback());
+    progress.finish();
+    std::optional<MarkerErrorReport> report;
+    if (!arguments->markers.empty()) {
+      report = evaluate_headslam_markers(result, markers, arguments->markers);
+    }
+    result.metrics.set("peak_rss_mib", static_cast<double>(peak_rss_kib()) / 1024.0);
+    write_headslam_outputs(arguments->out, result, options, report);
+    if (!arguments->quiet) {
+      std::printf("%zu scans, %zu updates, %zu steps, %.1f s", result.statistics.scans,
+                  result.statistics.updates, result.steps.size(),
+                  result.metrics.number("wall_time_s"));
+      if (report) {
+        std::printf("; marker error max %.2f m, mean %.2f m, final %.2f m", report->max_error_m,
+                    report->mean_error_m, report->final_error_m);
+      }
+      std::printf("; outputs in %s\n", arguments->out.c_str());
+    }
+  });
+}
+
+}  // namespace laserslam::cli
