@@ -1,18 +1,24 @@
 #include "laserslam/pipelines/headslam_demo.h"
 
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
+#include "laserslam/common/error.h"
+#include "laserslam/common/validate.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/image_file.h"
 #include "laserslam/pipelines/headslam_outputs.h"
 #include "laserslam/pipelines/headslam_presets.h"
+#include "laserslam/pipelines/time_limited_source.h"
 #include "laserslam/sim/scenarios.h"
 
 namespace laserslam {
 namespace {
 
 constexpr const char* kScenario = "corridor-open";
+// The helmet paper's maximum marker error in its corridor with open doors (ideal odometry).
+constexpr double kPaperMaxErrorM = 12.0;
 
 struct DemoRun {
   HeadSlamOptions options;
@@ -21,19 +27,37 @@ struct DemoRun {
   ScenarioRun scenario;
 };
 
-DemoRun run(HeadSlamOptions options, std::size_t scans_before, std::size_t scans_total,
-            const ProgressCallback& progress) {
-  DemoRun demo;
+ScenarioRun demo_scenario(const HeadSlamDemoOptions& options) {
   ScenarioOptions scenario = scenario_defaults(kScenario);
-  demo.scenario = make_scenario(scenario);
-  options.projection.laser_height_m = scenario.walker.head_height_m + scenario.laser_mount.z_m;
-  options.projection.ceiling_height_m = scenario.ceiling_height_m;
-  demo.options = options;
+  scenario.seed = options.seed;
+  return make_scenario(scenario);
+}
+
+DemoRun run(HeadSlamOptions settings, const HeadSlamDemoOptions& options, std::size_t scans_before,
+            std::size_t scans_total, const ProgressCallback& progress) {
+  DemoRun demo;
+  demo.scenario = demo_scenario(options);
+  const ScenarioOptions& scenario = demo.scenario.options;
+  // The projection knows the helmet's geometry, as the wearer would measure it.
+  settings.projection.laser_height_m = scenario.walker.head_height_m + scenario.laser_mount.z_m;
+  settings.projection.ceiling_height_m = scenario.ceiling_height_m;
+  settings.slam.seed = options.seed;
+  if (options.particles > 0) settings.slam.particles = options.particles;
+  demo.options = settings;
   const ProgressCallback forward = [&](const ProgressUpdate& update) {
     if (progress) progress({scans_before + update.done, scans_total, -1.0});
   };
-  demo.result = run_headslam({demo.scenario.simulation.get()}, options, forward);
-  demo.markers = evaluate_headslam_markers(demo.result, demo.scenario.markers, "markers");
+  std::vector<ReferenceMarker> markers = demo.scenario.markers;
+  if (options.max_duration_s > 0.0) {
+    const double end_s = demo.scenario.simulation->start_time_s() + options.max_duration_s;
+    TimeLimitedSource limited(*demo.scenario.simulation, end_s);
+    demo.result = run_headslam({&limited}, settings, forward);
+    std::erase_if(markers, [&](const ReferenceMarker& m) { return m.timestamp_s > end_s - 0.5; });
+  } else {
+    demo.result = run_headslam({demo.scenario.simulation.get()}, settings, forward);
+  }
+  demo.scenario.markers = markers;
+  demo.markers = evaluate_headslam_markers(demo.result, markers, "markers");
   return demo;
 }
 
@@ -45,55 +69,83 @@ std::string fixed(double value, int decimals = 2) {
 
 }  // namespace
 
+void HeadSlamDemoOptions::validate() const {
+  require_non_negative(max_duration_s, "max_duration_s");
+  require(particles <= 10000, "particles", "must be at most 10000");
+}
+
 Metrics run_headslam_demo(const std::filesystem::path& directory,
-                          const ProgressCallback& progress) {
-  const std::size_t scans =
-      make_scenario(scenario_defaults(kScenario)).simulation->setup().scan_times_s.size();
-  DemoRun ours = run(headslam_laserslam_options(), 0, 2 * scans, progress);
-  DemoRun paper = run(headslam_paper_options(), scans, 2 * scans, progress);
+                          const HeadSlamDemoOptions& options, const ProgressCallback& progress) {
+  options.validate();
+  const std::size_t scans = demo_scenario(options).simulation->setup().scan_times_s.size();
+  const std::size_t runs = options.compare_paper ? 2 : 1;
+  DemoRun ours = run(headslam_laserslam_options(), options, 0, runs * scans, progress);
+  std::optional<DemoRun> paper;
+  if (options.compare_paper) {
+    paper = run(headslam_paper_options(), options, scans, runs * scans, progress);
+  }
+  if (ours.markers.markers.empty()) {
+    throw ConfigError("max_duration_s", "the walk is too short to pass a marker");
+  }
 
   Metrics& m = ours.result.metrics;
   m.set("scenario", kScenario);
+  m.set("seed", static_cast<std::size_t>(options.seed));
   m.set("settings", "laserslam");
-  for (const char* key : {"max_marker_error_m", "mean_marker_error_m", "final_marker_error_m",
-                          "cumulative_marker_error_m", "wall_time_s"}) {
-    m.set(std::string("paper_settings_") + key, paper.result.metrics.number(key));
+  m.set("paper_reported_max_marker_error_m", kPaperMaxErrorM);
+  if (paper) {
+    for (const char* key : {"max_marker_error_m", "mean_marker_error_m", "final_marker_error_m",
+                            "cumulative_marker_error_m", "wall_time_s"}) {
+      m.set(std::string("paper_settings_") + key, paper->result.metrics.number(key));
+    }
   }
-  write_headslam_outputs(directory, ours.result, ours.options, ours.markers);
-  std::vector<ReferenceMarker> surveyed = ours.scenario.markers;
-  write_png(directory / "map_paper_settings.png",
-            headslam_map_image(paper.result, paper.options, surveyed));
 
   std::ostringstream md;
   md << "# laserslam demo: helmet SLAM on a simulated walk\n\n"
      << "A person wearing a helmet with a Hokuyo URG-04LX (4 m, 240°) and an IMU walks "
-     << fixed(ours.scenario.path_length_m, 1)
+     << fixed(path_length_m(ours.result.truth), 1)
      << " m along the L-shaped corridor of a 40 × 17 m office floor (14 offices, doors open) "
-        "past 16 surveyed floor markers (simulator scenario `"
-     << kScenario
-     << "`, seed 1). laserslam projects every scan to the horizontal plane with the "
-        "IMU attitude, drops floor and ceiling hits, counts steps for odometry and runs its "
-        "particle filter.\n\n"
+        "past "
+     << ours.markers.markers.size() << " surveyed floor markers (simulator scenario `" << kScenario
+     << "`, seed " << options.seed
+     << "). laserslam projects every scan to the horizontal plane with the IMU attitude, drops "
+        "floor and ceiling hits, counts steps for odometry and runs its particle filter ("
+     << ours.options.slam.particles << " particles).\n\n"
      << "| settings | max marker error (m) | mean (m) | final (m) | wall time (s) |\n"
      << "|---|---|---|---|---|\n"
      << "| laserslam's defaults (`configs/headslam-laserslam.yaml`) | "
      << fixed(ours.markers.max_error_m) << " | " << fixed(ours.markers.mean_error_m) << " | "
-     << fixed(ours.markers.final_error_m) << " | " << fixed(m.number("wall_time_s"), 1) << " |\n"
-     << "| the helmet paper's (`configs/headslam.yaml`) | " << fixed(paper.markers.max_error_m)
-     << " | " << fixed(paper.markers.mean_error_m) << " | " << fixed(paper.markers.final_error_m)
-     << " | " << fixed(paper.result.metrics.number("wall_time_s"), 1) << " |\n\n"
+     << fixed(ours.markers.final_error_m) << " | " << fixed(m.number("wall_time_s"), 1) << " |\n";
+  if (paper) {
+    md << "| the helmet paper's settings (`configs/headslam.yaml`, "
+       << paper->options.slam.particles << " particles) | " << fixed(paper->markers.max_error_m)
+       << " | " << fixed(paper->markers.mean_error_m) << " | "
+       << fixed(paper->markers.final_error_m) << " | "
+       << fixed(paper->result.metrics.number("wall_time_s"), 1) << " |\n";
+  }
+  md << "| the helmet paper's published result (its corridor, doors open) | about "
+     << fixed(kPaperMaxErrorM, 0) << " | | | |\n\n"
      << "The map with laserslam's defaults (red: estimate, green: truth, blue: step odometry, "
-        "orange: markers):\n\n![map](map.png)\n\n"
-     << "With the paper's settings (GMapping's matcher pulls the pose back along the corridor, "
-        "the map shrinks):\n\n![map, paper's settings](map_paper_settings.png)\n\n"
-     << "![error at each marker](marker_errors.png)\n\n![error over time](position_error.png)\n\n"
+        "orange: markers):\n\n![map](map.png)\n\n";
+  if (paper) {
+    md << "With the paper's settings (GMapping's matcher pulls the pose back along the "
+          "featureless corridor, the map shrinks):\n\n"
+          "![map, paper's settings](map_paper_settings.png)\n\n";
+  }
+  md << "![error at each marker](marker_errors.png)\n\n![error over time](position_error.png)"
+        "\n\n"
      << "Files: `map.pgm` + `map.yaml` (ROS map_server), `map.png`, `trajectory.tum` (estimate), "
-        "`truth.tum`, `odometry.tum`, `markers.csv`, `metrics.json`.\n\n"
+        "`truth.tum`, `odometry.tum`, `markers.csv` (error at each marker), `metrics.json`.\n\n"
      << "The same from files:\n\n```sh\nlaserslam sim --scenario " << kScenario
      << " --out walk\nlaserslam headslam --log walk/laser.log --imu walk/imu.log --markers "
         "walk/markers.txt --preset laserslam --out slam\n```\n\n"
      << "All the paper's experiments: `laserslam experiment headslam --out report` "
         "(docs/helmet.md).\n";
+  write_headslam_outputs(directory, ours.result, ours.options, ours.markers);
+  if (paper) {
+    write_png(directory / "map_paper_settings.png",
+              headslam_map_image(paper->result, paper->options, paper->scenario.markers));
+  }
   write_file_atomically(directory / "report.md", md.str());
   return m;
 }

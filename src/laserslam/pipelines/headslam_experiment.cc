@@ -10,26 +10,11 @@
 #include "laserslam/common/validate.h"
 #include "laserslam/pipelines/headslam_outputs.h"
 #include "laserslam/pipelines/headslam_presets.h"
+#include "laserslam/pipelines/time_limited_source.h"
 #include "laserslam/sim/scenarios.h"
 
 namespace laserslam {
 namespace {
-
-// Ends a source after a given time (short walks for tests).
-class TimeLimitedSource : public MeasurementSource {
- public:
-  TimeLimitedSource(MeasurementSource& source, double end_s) : source_(&source), end_s_(end_s) {}
-  std::optional<Measurement> next() override {
-    auto measurement = source_->next();
-    if (measurement && timestamp_of(*measurement) > end_s_) return std::nullopt;
-    return measurement;
-  }
-  std::string name() const override { return source_->name(); }
-
- private:
-  MeasurementSource* source_;
-  double end_s_;
-};
 
 std::string format(const char* pattern, double value) {
   char text[48];

@@ -200,12 +200,18 @@ void HeadSlam::process(PendingScan& pending) {
     start.odometry = odometry;
     filter_ = std::make_unique<Rbpf>(options_.slam, std::move(start));
   }
-  const ProjectedScan projected = projector_.project(scan, Attitude::from_quaternion(*orientation));
   beams_in_ += scan.size();
-  result_.projection.kept += projected.counts.kept;
-  result_.projection.floor += projected.counts.floor;
-  result_.projection.ceiling += projected.counts.ceiling;
-  filter_->add_scan(projected.scan, odometry);
+  if (options_.project_attitude) {
+    const ProjectedScan projected =
+        projector_.project(scan, Attitude::from_quaternion(*orientation));
+    result_.projection.kept += projected.counts.kept;
+    result_.projection.floor += projected.counts.floor;
+    result_.projection.ceiling += projected.counts.ceiling;
+    filter_->add_scan(projected.scan, odometry);
+  } else {
+    result_.projection.kept += scan.size();
+    filter_->add_scan(scan, odometry);
+  }
   result_.odometry.push_back({t, *start_pose_ * Pose2::between(*first_odometry_, odometry)});
   if (pending.truth) result_.truth.push_back({t, pending.truth->pose});
   ++scans_done_;

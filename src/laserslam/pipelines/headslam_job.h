@@ -58,6 +58,9 @@ struct HeadSlamOptions {
   StepOdometryOptions step;
   IdealOdometryNoiseOptions ideal_noise;
   AttitudeProjectionOptions projection;
+  // false: the scans go to the filter as the laser took them (a level laser; no floor/ceiling
+  // removal) -- the ablation that shows what the projection is worth under head motion.
+  bool project_attitude = true;
   // The orientation at a scan's time is interpolated between the IMU samples around it; when
   // they lie further apart than this (or there is none on one side), the scan has no IMU.
   double max_imu_gap_s = 0.1;
@@ -82,6 +85,7 @@ struct HeadSlamOptions {
     v("step", step);
     v("ideal_noise", ideal_noise);
     v("projection", projection);
+    v("project_attitude", project_attitude);
     v("max_imu_gap_s", max_imu_gap_s);
     v("skip_scans_without_imu", skip_scans_without_imu);
     v("start_at_truth", start_at_truth);
