@@ -172,9 +172,9 @@ ScenarioOutput write_scenario(ScenarioRun& run, const std::filesystem::path& dir
                           std::to_string(run.options.seed));
   laser_log.write_comment(
       "scans carry " +
-      std::string(run.options.log_pose == LogPose::kNone       ? "zero poses (no odometry)"
-                  : run.options.log_pose == LogPose::kOdometry ? "wheel odometry"
-                                                               : "true poses") +
+      std::string(run.options.log_pose == SimLogPose::kNone       ? "zero poses (no odometry)"
+                  : run.options.log_pose == SimLogPose::kOdometry ? "wheel odometry"
+                                                                  : "true poses") +
       "; TRUEPOS lines carry the ground truth");
   laser_log.write_param("laserslam_scenario", run.info.name);
   std::optional<CarmenWriter> imu_log;
