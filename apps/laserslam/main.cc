@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
   add_sim_command(app);
   add_slam_command(app);
   add_localize_command(app);
+  add_headslam_command(app);
+  add_experiment_command(app);
+  add_demo_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {
