@@ -1,6 +1,6 @@
 include(GoogleTest)
 
-add_library(laserslam_test_support STATIC support/test_support.cc)
+add_library(laserslam_test_support STATIC support/test_support.cc support/synthetic_world.cc)
 target_include_directories(laserslam_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(laserslam_test_support PUBLIC laserslam GTest::gtest PRIVATE laserslam_flags)
 target_compile_definitions(laserslam_test_support PRIVATE

@@ -1,0 +1,49 @@
+#include "laserslam/landmarks/landmark_extractor.h"
+
+#include "laserslam/common/validate.h"
+#include "laserslam/geometry/angle.h"
+
+namespace laserslam {
+
+void LandmarkExtractorOptions::validate() const {
+  validate_nested(contour, "contour");
+  validate_nested(css, "css");
+  validate_nested(corner, "corner");
+  validate_nested(pole, "pole");
+}
+
+LandmarkExtractor::LandmarkExtractor(LandmarkExtractorOptions options)
+    : options_(std::move(options)) {
+  options_.validate();
+}
+
+LandmarkExtraction LandmarkExtractor::extract(const LaserScan& scan) const {
+  LandmarkExtraction result;
+  LandmarkCounts& local = result.counts;
+  std::vector<Landmark>& landmarks = result.landmarks;
+  const double min_angle = deg_to_rad(options_.css.min_corner_angle_deg);
+  const auto contours = split_contours(scan, options_.contour);
+  local.contours = contours.size();
+  for (const Contour& contour : contours) {
+    if (options_.detect_poles) {
+      if (auto pole = detect_pole(contour, options_.pole)) {
+        landmarks.push_back(*pole);
+        ++local.poles;
+        continue;  // a pole's few points hold no corner
+      }
+    }
+    if (!options_.detect_corners) continue;
+    for (const CssCorner& corner : find_css_corners(contour.points, options_.css)) {
+      ++local.css_corners;
+      if (auto landmark = refine_corner(contour, corner, min_angle, options_.corner)) {
+        landmarks.push_back(*landmark);
+        ++local.corners;
+      } else {
+        ++local.rejected_corners;
+      }
+    }
+  }
+  return result;
+}
+
+}  // namespace laserslam
