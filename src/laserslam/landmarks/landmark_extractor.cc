@@ -1,11 +1,14 @@
 #include "laserslam/landmarks/landmark_extractor.h"
 
+#include <cmath>
+
 #include "laserslam/common/validate.h"
 #include "laserslam/geometry/angle.h"
 
 namespace laserslam {
 
 void LandmarkExtractorOptions::validate() const {
+  require_non_negative(min_corner_separation_m, "min_corner_separation_m");
   validate_nested(contour, "contour");
   validate_nested(css, "css");
   validate_nested(corner, "corner");
@@ -33,13 +36,27 @@ LandmarkExtraction LandmarkExtractor::extract(const LaserScan& scan) const {
       }
     }
     if (!options_.detect_corners) continue;
+    const std::size_t first_of_contour = landmarks.size();
     for (const CssCorner& corner : find_css_corners(contour.points, options_.css)) {
       ++local.css_corners;
-      if (auto landmark = refine_corner(contour, corner, min_angle, options_.corner)) {
+      auto landmark = refine_corner(contour, corner, min_angle, options_.corner);
+      if (!landmark) {
+        ++local.rejected_corners;
+        continue;
+      }
+      Landmark* same = nullptr;
+      for (std::size_t i = first_of_contour; i < landmarks.size(); ++i) {
+        if ((landmarks[i].position_m - landmark->position_m).norm() <
+            options_.min_corner_separation_m) {
+          same = &landmarks[i];
+        }
+      }
+      if (same == nullptr) {
         landmarks.push_back(*landmark);
         ++local.corners;
       } else {
-        ++local.rejected_corners;
+        if (std::abs(landmark->shape) > std::abs(same->shape)) *same = *landmark;
+        ++local.merged_corners;
       }
     }
   }

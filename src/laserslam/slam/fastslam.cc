@@ -1,0 +1,411 @@
+#include "laserslam/slam/fastslam.h"
+
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+#include "laserslam/common/validate.h"
+#include "laserslam/geometry/angle.h"
+#include "laserslam/slam/fastslam_association.h"
+
+namespace laserslam {
+
+void FastSlamOptions::validate() const {
+  require_in_range(particles, 1, 100000, "particles");
+  validate_nested(motion, "motion");
+  require_positive(location_gate_m, "location_gate_m");
+  require_in_range(mahalanobis_gate, 0.5, 20.0, "mahalanobis_gate");
+  require_in_range(resample_threshold, 0.0, 1.0, "resample_threshold");
+  require_non_negative(min_hits_to_keep, "min_hits_to_keep");
+  require_non_negative(misses_to_remove, "misses_to_remove");
+  require_non_negative(merge_distance_m, "merge_distance_m");
+  require_non_negative(visibility_margin_m, "visibility_margin_m");
+  require_non_negative(occlusion_margin_m, "occlusion_margin_m");
+  require_positive(max_observation_range_m, "max_observation_range_m");
+  require_in_range(observation_noise_floor_m, 0.0, 10.0, "observation_noise_floor_m");
+}
+
+std::vector<Landmark> to_base_frame(const std::vector<Landmark>& in_laser,
+                                    const Pose2& laser_offset) {
+  std::vector<Landmark> in_base = in_laser;
+  const Eigen::Matrix2d rotation = laser_offset.rotation();
+  for (Landmark& landmark : in_base) {
+    landmark.position_m = laser_offset * landmark.position_m;
+    landmark.covariance = rotation * landmark.covariance * rotation.transpose();
+  }
+  return in_base;
+}
+
+SensorView SensorView::of(const LaserScan& scan) {
+  SensorView view;
+  view.laser_offset = scan.laser_offset;
+  view.angle_min_rad = scan.angle_min_rad;
+  view.angle_max_rad = scan.angle_max_rad();
+  view.angle_increment_rad = scan.angle_increment_rad;
+  view.max_range_m = scan.range_max_m;
+  view.ranges_m = scan.ranges_m;
+  for (float& range : view.ranges_m) {
+    if (!is_hit_range(range, scan.range_min_m, scan.range_max_m)) {
+      range = static_cast<float>(scan.range_max_m);  // a no-return saw free space
+    }
+  }
+  return view;
+}
+
+bool SensorView::sees(const Pose2& pose, const Eigen::Vector2d& point, double range_margin_m,
+                      double occlusion_margin_m, double max_range_limit_m) const {
+  const Eigen::Vector2d in_laser = (pose * laser_offset).inverse() * point;
+  const double range = in_laser.norm();
+  if (range > std::min(max_range_m, max_range_limit_m) - range_margin_m || range < 0.3)
+    return false;
+  const double bearing = std::atan2(in_laser.y(), in_laser.x());
+  if (bearing < angle_min_rad || bearing > angle_max_rad) return false;
+  if (ranges_m.empty() || !(angle_increment_rad > 0.0)) return true;
+  // Occluded when the beams around the bearing ended well before the landmark.
+  const auto beam = static_cast<long>(std::lround((bearing - angle_min_rad) / angle_increment_rad));
+  for (long b = beam - 1; b <= beam + 1; ++b) {
+    if (b < 0 || b >= static_cast<long>(ranges_m.size())) continue;
+    if (ranges_m[static_cast<std::size_t>(b)] < range - occlusion_margin_m) return false;
+  }
+  return true;
+}
+
+namespace {
+
+// Stream numbers: particle i at step k, and the resampling draw of step k.
+std::uint64_t particle_stream(std::size_t step, std::size_t particle) {
+  return (static_cast<std::uint64_t>(step) << 20U) + particle;
+}
+std::uint64_t resampling_stream(std::size_t step) {
+  return (static_cast<std::uint64_t>(step) << 20U) + ((1U << 20U) - 1U);
+}
+
+// Kalman update of one landmark EKF with an observation made from `pose` (Joseph form: keeps
+// the covariance symmetric positive definite).
+void update_landmark(LandmarkEstimate& landmark, const Pose2& pose, const Landmark& observation) {
+  const Eigen::Matrix2d h = observation_landmark_jacobian(pose);
+  const Eigen::Matrix2d s = h * landmark.covariance * h.transpose() + observation.covariance;
+  const Eigen::Matrix2d gain = landmark.covariance * h.transpose() * s.inverse();
+  const Eigen::Vector2d innovation =
+      observation.position_m - predict_observation(pose, landmark.mean);
+  landmark.mean += gain * innovation;
+  const Eigen::Matrix2d i_kh = Eigen::Matrix2d::Identity() - gain * h;
+  landmark.covariance = i_kh * landmark.covariance * i_kh.transpose() +
+                        gain * observation.covariance * gain.transpose();
+  landmark.covariance = 0.5 * (landmark.covariance + landmark.covariance.transpose());
+}
+
+LandmarkEstimate new_landmark(const Pose2& pose, const Landmark& observation) {
+  LandmarkEstimate landmark;
+  landmark.kind = observation.kind;
+  landmark.mean = pose * observation.position_m;
+  const Eigen::Matrix2d rotation = pose.rotation();
+  landmark.covariance = rotation * observation.covariance * rotation.transpose();
+  landmark.hits = 1;
+  return landmark;
+}
+
+// log p0: the likelihood of an observation at the edge of the gate.
+double new_landmark_log_likelihood(const Landmark& observation, double gate) {
+  return -0.5 * gate * gate - std::log(2.0 * std::numbers::pi) -
+         0.5 * std::log(std::max(observation.covariance.determinant(), 1e-300));
+}
+
+}  // namespace
+
+FastSlam::FastSlam(FastSlamOptions options, const Pose2& initial_pose, double start_time_s)
+    : options_(std::move(options)), motion_((options_.validate(), options_.motion)) {
+  particles_.resize(static_cast<std::size_t>(options_.particles));
+  const auto start = std::make_shared<const FastSlamParticle::PathNode>(
+      FastSlamParticle::PathNode{{start_time_s, initial_pose}, nullptr});
+  for (auto& particle : particles_) {
+    particle.pose = initial_pose;
+    particle.path = start;
+  }
+}
+
+Pose2 FastSlam::move_particle(const FastSlamParticle& particle, const Pose2& delta,
+                              Rng& rng) const {
+  return options_.fastslam2 ? motion_.predict(particle.pose, delta)
+                            : motion_.sample(particle.pose, delta, rng);
+}
+
+Eigen::Matrix3d FastSlam::pose_spread(const std::vector<Pose2>& poses) const {
+  if (!options_.gate_with_particle_spread) return Eigen::Matrix3d::Zero();
+  double max_log = -HUGE_VAL;
+  for (const auto& particle : particles_) max_log = std::max(max_log, particle.log_weight);
+  double total = 0.0;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  const Pose2& reference = poses.front();  // headings are averaged relative to one particle's
+  std::vector<Eigen::Vector3d> relative(poses.size());
+  std::vector<double> weights(poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    weights[i] = std::exp(particles_[i].log_weight - max_log);
+    relative[i] = {poses[i].x(), poses[i].y(),
+                   normalize_angle(poses[i].theta() - reference.theta())};
+    mean += weights[i] * relative[i];
+    total += weights[i];
+  }
+  mean /= total;
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    covariance += weights[i] / total * (relative[i] - mean) * (relative[i] - mean).transpose();
+  }
+  return covariance;
+}
+
+FastSlam::ParticleUpdate FastSlam::update_particle(FastSlamParticle& particle, const Pose2& moved,
+                                                   Rng& rng, const Eigen::Matrix3d& spread,
+                                                   double timestamp_s, const Pose2& delta,
+                                                   const std::vector<Landmark>& observations,
+                                                   const SensorView& view) const {
+  ParticleUpdate result;
+  const AssociationSettings settings{options_.association, options_.location_gate_m,
+                                     options_.mahalanobis_gate};
+  std::vector<std::optional<std::size_t>> matches;
+  if (!options_.fastslam2) {
+    particle.pose = moved;
+    matches =
+        associate_observations(particle.pose, spread, observations, particle.landmarks, settings);
+    for (std::size_t i = 0; i < observations.size(); ++i) {
+      if (!matches[i]) continue;
+      const LandmarkEstimate& landmark = particle.landmarks[*matches[i]];
+      const Eigen::Matrix2d h = observation_landmark_jacobian(particle.pose);
+      const Eigen::Matrix2d s =
+          h * landmark.covariance * h.transpose() + observations[i].covariance;
+      particle.log_weight += gaussian_log_likelihood(
+          observations[i].position_m - predict_observation(particle.pose, landmark.mean), s);
+    }
+  } else {
+    // FastSLAM 2.0: associate at the predicted pose, refine the motion prior N(x̂, Σ) by each
+    // matched observation (an EKF update of the pose), sample from the result, and weigh by how
+    // well the prediction explained the observations.
+    const Pose2 predicted = moved;
+    const Eigen::Matrix3d prior = motion_.covariance(particle.pose, delta);
+    matches = associate_observations(predicted, prior + spread, observations, particle.landmarks,
+                                     settings);
+    Eigen::Vector3d mean(predicted.x(), predicted.y(), predicted.theta());
+    Eigen::Matrix3d covariance = prior;
+    bool any_match = false;
+    for (std::size_t i = 0; i < observations.size(); ++i) {
+      if (!matches[i]) continue;
+      any_match = true;
+      const LandmarkEstimate& landmark = particle.landmarks[*matches[i]];
+      const Pose2 at(mean.x(), mean.y(), mean.z());
+      const Eigen::Matrix<double, 2, 3> h_x = observation_pose_jacobian(at, landmark.mean);
+      const Eigen::Matrix2d h_m = observation_landmark_jacobian(at);
+      const Eigen::Matrix2d s =
+          h_m * landmark.covariance * h_m.transpose() + observations[i].covariance;
+      const Eigen::Matrix<double, 3, 2> gain =
+          covariance * h_x.transpose() * (h_x * covariance * h_x.transpose() + s).inverse();
+      mean += gain * (observations[i].position_m - predict_observation(at, landmark.mean));
+      covariance = (Eigen::Matrix3d::Identity() - gain * h_x) * covariance;
+      covariance = 0.5 * (covariance + covariance.transpose());
+      // Weight: the observation under the prior prediction.
+      const Eigen::Matrix<double, 2, 3> h_prior =
+          observation_pose_jacobian(predicted, landmark.mean);
+      const Eigen::Matrix2d h_m_prior = observation_landmark_jacobian(predicted);
+      const Eigen::Matrix2d l = h_prior * prior * h_prior.transpose() +
+                                h_m_prior * landmark.covariance * h_m_prior.transpose() +
+                                observations[i].covariance;
+      particle.log_weight += gaussian_log_likelihood(
+          observations[i].position_m - predict_observation(predicted, landmark.mean), l);
+    }
+    if (any_match) {
+      const Eigen::LLT<Eigen::Matrix3d> cholesky(covariance + Eigen::Matrix3d::Identity() * 1e-12);
+      const Eigen::Vector3d noise(standard_normal(rng), standard_normal(rng), standard_normal(rng));
+      const Eigen::Vector3d sample = mean + Eigen::Matrix3d(cholesky.matrixL()) * noise;
+      particle.pose = Pose2(sample.x(), sample.y(), normalize_angle(sample.z()));
+    } else {
+      particle.pose = motion_.sample(particle.pose, delta, rng);
+    }
+  }
+
+  // Landmark updates at the particle's (sampled) pose, new landmarks, and misses.
+  std::vector<bool> observed(particle.landmarks.size(), false);
+  std::vector<std::size_t> touched;
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    touched.push_back(matches[i] ? *matches[i] : particle.landmarks.size());
+    if (matches[i]) {
+      LandmarkEstimate landmark = particle.landmarks[*matches[i]];
+      update_landmark(landmark, particle.pose, observations[i]);
+      ++landmark.hits;
+      observed[*matches[i]] = true;
+      particle.landmarks.set(*matches[i], landmark);
+      ++result.associated;
+    } else {
+      particle.log_weight +=
+          new_landmark_log_likelihood(observations[i], options_.mahalanobis_gate);
+      particle.landmarks.push_back(new_landmark(particle.pose, observations[i]));
+      ++particle.alive_landmarks;
+      ++result.created;
+    }
+  }
+  if (options_.misses_to_remove > 0) {
+    std::vector<std::size_t> missed;
+    particle.landmarks.for_each([&](std::size_t j, const LandmarkEstimate& landmark) {
+      if (j >= observed.size() || observed[j] || !landmark.alive) return;
+      if (landmark.hits >= options_.min_hits_to_keep) return;
+      if (view.sees(particle.pose, landmark.mean, options_.visibility_margin_m,
+                    options_.occlusion_margin_m, options_.max_observation_range_m)) {
+        missed.push_back(j);
+      }
+    });
+    for (const std::size_t j : missed) {
+      LandmarkEstimate landmark = particle.landmarks[j];
+      ++landmark.misses;
+      if (landmark.misses >= options_.misses_to_remove) {
+        landmark.alive = false;
+        --particle.alive_landmarks;
+        ++result.removed;
+      }
+      particle.landmarks.set(j, landmark);
+    }
+  }
+  result.merged = merge_duplicates(particle, touched);
+  particle.path = std::make_shared<const FastSlamParticle::PathNode>(
+      FastSlamParticle::PathNode{{timestamp_s, particle.pose}, particle.path});
+  return result;
+}
+
+std::size_t FastSlam::merge_duplicates(FastSlamParticle& particle,
+                                       const std::vector<std::size_t>& touched) const {
+  if (!(options_.merge_distance_m > 0.0)) return 0;
+  std::size_t merged = 0;
+  for (const std::size_t j : touched) {
+    if (!particle.landmarks[j].alive) continue;
+    const LandmarkEstimate& landmark = particle.landmarks[j];
+    std::optional<std::size_t> twin;
+    particle.landmarks.for_each([&](std::size_t k, const LandmarkEstimate& other) {
+      if (twin || k == j || !other.alive || other.kind != landmark.kind) return;
+      if ((other.mean - landmark.mean).norm() < options_.merge_distance_m) twin = k;
+    });
+    if (!twin) continue;
+    // Keep the better established of the two, with both counts.
+    LandmarkEstimate keep = particle.landmarks[j];
+    LandmarkEstimate drop = particle.landmarks[*twin];
+    std::size_t keep_index = j;
+    std::size_t drop_index = *twin;
+    if (drop.hits > keep.hits) {
+      std::swap(keep, drop);
+      std::swap(keep_index, drop_index);
+    }
+    keep.hits += drop.hits;
+    drop.alive = false;
+    particle.landmarks.set(keep_index, keep);
+    particle.landmarks.set(drop_index, drop);
+    --particle.alive_landmarks;
+    ++merged;
+  }
+  return merged;
+}
+
+FastSlamStepStats FastSlam::step(double timestamp_s, const Pose2& odometry_delta,
+                                 const std::vector<Landmark>& observations,
+                                 const SensorView& view) {
+  std::vector<Landmark> used;
+  for (const Landmark& observation : observations) {
+    if (observation.position_m.norm() > options_.max_observation_range_m) continue;
+    used.push_back(observation);
+    used.back().covariance += Eigen::Matrix2d::Identity() * options_.observation_noise_floor_m *
+                              options_.observation_noise_floor_m;
+  }
+  const std::size_t n = particles_.size();
+  std::vector<Rng> rngs;
+  rngs.reserve(n);
+  for (std::size_t i = 0; i < n; ++i)
+    rngs.push_back(make_rng(options_.seed, particle_stream(steps_, i)));
+  std::vector<Pose2> moved(n);
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+    moved[i] = move_particle(particles_[i], odometry_delta, rngs[i]);
+  });
+  const Eigen::Matrix3d spread = pose_spread(moved);
+  std::vector<ParticleUpdate> updates(n);
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+    updates[i] = update_particle(particles_[i], moved[i], rngs[i], spread, timestamp_s,
+                                 odometry_delta, used, view);
+  });
+  FastSlamStepStats stats;
+  stats.observations = used.size();
+  // Normalised weights, the best particle and the effective sample size.
+  double max_log = -HUGE_VAL;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    if (particles_[i].log_weight > max_log) {
+      max_log = particles_[i].log_weight;
+      best_ = i;
+    }
+  }
+  double sum = 0.0;
+  double sum_squares = 0.0;
+  for (const auto& particle : particles_) {
+    const double w = std::exp(particle.log_weight - max_log);
+    sum += w;
+    sum_squares += w * w;
+  }
+  stats.effective_sample_size = sum * sum / sum_squares;
+  stats.associated = updates[best_].associated;
+  stats.new_landmarks = updates[best_].created;
+  stats.removed_landmarks = updates[best_].removed;
+  stats.merged_landmarks = updates[best_].merged;
+  if (stats.effective_sample_size <
+      options_.resample_threshold * static_cast<double>(particles_.size())) {
+    resample();
+    stats.resampled = true;
+  }
+  ++steps_;
+  return stats;
+}
+
+void FastSlam::resample() {
+  // Systematic (low-variance) resampling: one uniform draw, N evenly spaced pointers.
+  const std::size_t n = particles_.size();
+  double max_log = -HUGE_VAL;
+  for (const auto& particle : particles_) max_log = std::max(max_log, particle.log_weight);
+  std::vector<double> cumulative(n);
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    total += std::exp(particles_[i].log_weight - max_log);
+    cumulative[i] = total;
+  }
+  Rng rng = make_rng(options_.seed, resampling_stream(steps_));
+  const double offset = uniform01(rng) / static_cast<double>(n);
+  std::vector<FastSlamParticle> next;
+  next.reserve(n);
+  std::size_t source = 0;
+  std::size_t new_best = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double target = (offset + static_cast<double>(k) / static_cast<double>(n)) * total;
+    while (source + 1 < n && cumulative[source] < target) ++source;
+    next.push_back(particles_[source]);  // shares the landmark tree and the path
+    next.back().log_weight = 0.0;
+    if (source == best_) new_best = k;
+  }
+  particles_ = std::move(next);
+  best_ = new_best;
+  ++resamplings_;
+}
+
+Trajectory FastSlam::best_trajectory() const {
+  Trajectory trajectory;
+  for (const auto* node = best_particle().path.get(); node != nullptr;
+       node = node->previous.get()) {
+    trajectory.push_back(node->pose);
+  }
+  std::reverse(trajectory.begin(), trajectory.end());
+  return trajectory;
+}
+
+std::vector<LandmarkEstimate> FastSlam::best_landmarks() const {
+  std::vector<LandmarkEstimate> landmarks;
+  best_particle().landmarks.for_each([&](std::size_t, const LandmarkEstimate& landmark) {
+    if (landmark.alive) landmarks.push_back(landmark);
+  });
+  return landmarks;
+}
+
+}  // namespace laserslam

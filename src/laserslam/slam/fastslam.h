@@ -1,0 +1,202 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "laserslam/geometry/trajectory.h"
+#include "laserslam/landmarks/landmark.h"
+#include "laserslam/sensors/laser_scan.h"
+#include "laserslam/slam/fastslam_motion_model.h"
+#include "laserslam/slam/persistent_array.h"
+
+namespace laserslam {
+
+enum class FastSlamAssociation {
+  // The wheelchair paper's: an observation belongs to the nearest landmark (map frame, same kind)
+  // within a fixed distance, else it starts a new landmark.
+  kLocation,
+  // The landmark under which the observation is most likely (innovation covariance included),
+  // if its Mahalanobis distance is within the gate; else a new landmark.
+  kMaximumLikelihood,
+};
+
+inline constexpr std::array<std::pair<FastSlamAssociation, std::string_view>, 2> enum_names(
+    FastSlamAssociation) {
+  return {{{FastSlamAssociation::kLocation, "location"},
+           {FastSlamAssociation::kMaximumLikelihood, "maximum_likelihood"}}};
+}
+
+struct FastSlamOptions {
+  int particles = 100;
+  std::uint64_t seed = 1;
+  FastSlamMotionOptions motion;
+  FastSlamAssociation association = FastSlamAssociation::kMaximumLikelihood;
+  double location_gate_m = 0.6;
+  // Mahalanobis distance (not squared) of the ML gate; its likelihood is also the weight of an
+  // observation that starts a new landmark (the new-landmark threshold p0).
+  double mahalanobis_gate = 3.0;
+  // In FastSLAM 1.0 a particle's pose error is part of no covariance, so a particle a few
+  // centimetres or a fraction of a degree off fails a tight Mahalanobis gate on a well-known
+  // landmark and duplicates it. With this on, the ML gate and choice also count the spread of the
+  // particle cloud (its weighted pose covariance) as pose uncertainty; the weights do not.
+  bool gate_with_particle_spread = true;
+  // FastSLAM 2.0: sample each pose from the motion prior refined by the matched observations.
+  bool fastslam2 = false;
+  double resample_threshold = 0.5;  // resample when N_eff < this · N
+  // A landmark is missed when it should have been seen (in the field of view, within range, not
+  // behind what the laser hit) but was not. One seen fewer than min_hits_to_keep times and
+  // missed misses_to_remove times is removed: clutter and one-off detections. Established
+  // landmarks stay (a corner is only detected from where both its walls are visible, so misses
+  // alone do not mean it is gone). 0 disables removal.
+  int min_hits_to_keep = 3;
+  int misses_to_remove = 4;
+  // Two landmarks of one kind closer than this are one landmark mapped twice (an observation that
+  // failed the gate after a pose error): the one seen less often is dropped. 0 disables merging.
+  double merge_distance_m = 0.25;
+  double visibility_margin_m = 1.0;  // "in view" ends this much short of the usable range
+  double occlusion_margin_m = 0.5;   // occluded: a beam next to it ended this much nearer
+  // Added to every observation's standard deviation (as isotropic variance): the extractor's
+  // covariance describes range noise only, not the extraction's bias from viewpoint to viewpoint
+  // nor the scan's motion. It also keeps the weights of a particle filter whose motion noise is
+  // much larger than the sensor noise from collapsing onto one or two particles every step.
+  double observation_noise_floor_m = 0.01;
+  // Observations further than this are not used (far corners and poles are the least accurate).
+  double max_observation_range_m = 15.0;
+
+  template <typename Visitor>
+  void visit(Visitor& v) {
+    v("particles", particles);
+    v("seed", seed);
+    v("motion", motion);
+    v("association", association);
+    v("location_gate_m", location_gate_m);
+    v("mahalanobis_gate", mahalanobis_gate);
+    v("gate_with_particle_spread", gate_with_particle_spread);
+    v("fastslam2", fastslam2);
+    v("resample_threshold", resample_threshold);
+    v("min_hits_to_keep", min_hits_to_keep);
+    v("misses_to_remove", misses_to_remove);
+    v("merge_distance_m", merge_distance_m);
+    v("visibility_margin_m", visibility_margin_m);
+    v("occlusion_margin_m", occlusion_margin_m);
+    v("observation_noise_floor_m", observation_noise_floor_m);
+    v("max_observation_range_m", max_observation_range_m);
+  }
+  void validate() const;
+};
+
+// One landmark's EKF in one particle (map frame).
+struct LandmarkEstimate {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();
+  LandmarkKind kind = LandmarkKind::kCorner;
+  int hits = 0;
+  int misses = 0;
+  bool alive = true;
+};
+
+// Where the laser could see at one scan, for the "expected but not observed" count: the field of
+// view and, when `ranges_m` is given, how far each beam got (a landmark behind a nearer hit is
+// occluded, not missed).
+struct SensorView {
+  Pose2 laser_offset;  // base → laser
+  double angle_min_rad = -2.356;
+  double angle_max_rad = 2.356;
+  double angle_increment_rad = 0.0;  // of ranges_m
+  double max_range_m = 18.0;
+  std::vector<float> ranges_m;  // empty: no occlusion test
+
+  static SensorView of(const LaserScan& scan);
+  // Whether a landmark at `point` (map frame) would be seen from base pose `pose`.
+  bool sees(const Pose2& pose, const Eigen::Vector2d& point, double range_margin_m,
+            double occlusion_margin_m, double max_range_limit_m) const;
+};
+
+// Landmarks extracted in the laser frame, moved to the base frame.
+std::vector<Landmark> to_base_frame(const std::vector<Landmark>& in_laser,
+                                    const Pose2& laser_offset);
+
+struct FastSlamParticle {
+  struct PathNode {
+    StampedPose2 pose;
+    std::shared_ptr<const PathNode> previous;
+  };
+  Pose2 pose;
+  double log_weight = 0.0;  // since the last resampling
+  PersistentArray<LandmarkEstimate> landmarks;
+  std::size_t alive_landmarks = 0;
+  std::shared_ptr<const PathNode> path;  // shared with the particles it was copied from
+};
+
+struct FastSlamStepStats {
+  std::size_t observations = 0;
+  std::size_t associated = 0;  // in the best particle
+  std::size_t new_landmarks = 0;
+  std::size_t removed_landmarks = 0;
+  std::size_t merged_landmarks = 0;
+  double effective_sample_size = 0.0;
+  bool resampled = false;
+};
+
+// FastSLAM (Montemerlo et al. 2002; 2.0: 2003): a particle filter over the platform's path in
+// which each particle carries one 2x2 EKF per landmark. Observations are landmark positions in
+// the base frame with their covariance; the measurement z = R(θ)ᵀ (m − t) is linear in the
+// landmark, so each landmark update is an exact Kalman update given the particle's pose.
+// Particle i at step k draws its noise from stream (k, i) of the seed: the result does not
+// depend on the thread count.
+class FastSlam {
+ public:
+  explicit FastSlam(FastSlamOptions options, const Pose2& initial_pose = {},
+                    double start_time_s = 0.0);
+
+  // Moves every particle by the odometry change (in the frame of the previous reading) and
+  // updates it with the observations (base frame) made at `timestamp_s`.
+  FastSlamStepStats step(double timestamp_s, const Pose2& odometry_delta,
+                         const std::vector<Landmark>& observations, const SensorView& view);
+
+  const std::vector<FastSlamParticle>& particles() const { return particles_; }
+  const FastSlamParticle& best_particle() const { return particles_[best_]; }
+  Pose2 best_pose() const { return best_particle().pose; }
+  Trajectory best_trajectory() const;
+  // The best particle's live landmarks.
+  std::vector<LandmarkEstimate> best_landmarks() const;
+  std::size_t steps() const { return steps_; }
+  std::size_t resamplings() const { return resamplings_; }
+  const FastSlamOptions& options() const { return options_; }
+
+ private:
+  struct ParticleUpdate {
+    std::size_t associated = 0;
+    std::size_t created = 0;
+    std::size_t removed = 0;
+    std::size_t merged = 0;
+  };
+  std::size_t merge_duplicates(FastSlamParticle& particle,
+                               const std::vector<std::size_t>& touched) const;
+  // The pose a particle moves to before its update (1.0: a sample of the motion model; 2.0: the
+  // motion model's mean, sampled later from the proposal).
+  Pose2 move_particle(const FastSlamParticle& particle, const Pose2& odometry_delta,
+                      Rng& rng) const;
+  Eigen::Matrix3d pose_spread(const std::vector<Pose2>& poses) const;
+  ParticleUpdate update_particle(FastSlamParticle& particle, const Pose2& moved, Rng& rng,
+                                 const Eigen::Matrix3d& spread, double timestamp_s,
+                                 const Pose2& odometry_delta,
+                                 const std::vector<Landmark>& observations,
+                                 const SensorView& view) const;
+  void resample();
+
+  FastSlamOptions options_;
+  FastSlamMotionModel motion_;
+  std::vector<FastSlamParticle> particles_;
+  std::size_t best_ = 0;
+  std::size_t steps_ = 0;
+  std::size_t resamplings_ = 0;
+};
+
+}  // namespace laserslam

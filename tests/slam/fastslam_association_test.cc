@@ -1,0 +1,122 @@
+#include "laserslam/slam/fastslam_association.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace laserslam {
+namespace {
+
+Landmark observation(double x, double y, double sigma = 0.02) {
+  Landmark l;
+  l.position_m = {x, y};
+  l.covariance = Eigen::Matrix2d::Identity() * sigma * sigma;
+  return l;
+}
+
+LandmarkEstimate estimate(double x, double y, double sigma = 0.05,
+                          LandmarkKind kind = LandmarkKind::kCorner) {
+  LandmarkEstimate e;
+  e.mean = {x, y};
+  e.covariance = Eigen::Matrix2d::Identity() * sigma * sigma;
+  e.kind = kind;
+  return e;
+}
+
+TEST(ObservationModel, PredictsInTheBaseFrameWithExactJacobians) {
+  const Pose2 pose(1.0, 2.0, 0.7);
+  const Eigen::Vector2d landmark(4.0, -1.0);
+  EXPECT_TRUE((pose * predict_observation(pose, landmark)).isApprox(landmark, 1e-12));
+  const double h = 1e-6;
+  const auto jacobian = observation_pose_jacobian(pose, landmark);
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Vector3d d = Eigen::Vector3d::Zero();
+    d(k) = h;
+    const Pose2 plus(pose.x() + d.x(), pose.y() + d.y(), pose.theta() + d.z());
+    const Pose2 minus(pose.x() - d.x(), pose.y() - d.y(), pose.theta() - d.z());
+    const Eigen::Vector2d numeric =
+        (predict_observation(plus, landmark) - predict_observation(minus, landmark)) / (2 * h);
+    EXPECT_TRUE(numeric.isApprox(jacobian.col(k), 1e-6)) << k;
+  }
+  const Eigen::Matrix2d h_m = observation_landmark_jacobian(pose);
+  EXPECT_TRUE(h_m.isApprox(pose.rotation().transpose()));
+}
+
+TEST(AssociateObservations, NearestWithinGateOrNew) {
+  PersistentArray<LandmarkEstimate> map;
+  map.push_back(estimate(5.0, 0.0));
+  map.push_back(estimate(5.0, 2.0));
+  const Pose2 pose(0.0, 0.0, 0.0);
+  for (const auto method :
+       {FastSlamAssociation::kLocation, FastSlamAssociation::kMaximumLikelihood}) {
+    AssociationSettings settings;
+    settings.method = method;
+    const auto matches = associate_observations(
+        pose, Eigen::Matrix3d::Zero(),
+        {observation(5.05, 0.02), observation(4.98, 1.95), observation(9.0, 9.0)}, map, settings);
+    ASSERT_EQ(matches.size(), 3U);
+    EXPECT_EQ(matches[0], std::optional<std::size_t>(0));
+    EXPECT_EQ(matches[1], std::optional<std::size_t>(1));
+    EXPECT_FALSE(matches[2].has_value()) << "far from every landmark: a new one";
+  }
+}
+
+TEST(AssociateObservations, OneToOneAndKindsNeverMix) {
+  PersistentArray<LandmarkEstimate> map;
+  map.push_back(estimate(5.0, 0.0));
+  map.push_back(estimate(6.0, 0.0, 0.05, LandmarkKind::kPole));
+  AssociationSettings settings;
+  settings.method = FastSlamAssociation::kLocation;
+  Landmark pole = observation(5.0, 0.05);
+  pole.kind = LandmarkKind::kPole;
+  // Two corner observations near the one corner: the nearer gets it, the other is new. The pole
+  // observation is nearer to the corner than to the pole but only a pole can take it.
+  const auto matches =
+      associate_observations(Pose2(), Eigen::Matrix3d::Zero(),
+                             {observation(5.2, 0.0), observation(5.03, 0.0), pole}, map, settings);
+  EXPECT_FALSE(matches[0].has_value());
+  EXPECT_EQ(matches[1], std::optional<std::size_t>(0));
+  EXPECT_FALSE(matches[2].has_value()) << "pole at 1 m from the only pole: beyond the 0.6 m gate";
+}
+
+TEST(AssociateObservations, MaximumLikelihoodUsesTheUncertaintyLocationDoesNot) {
+  // Landmark A is well known, B is uncertain along y. An observation 0.25 m from A and 0.35 m
+  // from B along B's uncertain axis: location picks A, the likelihood picks B.
+  PersistentArray<LandmarkEstimate> map;
+  map.push_back(estimate(5.0, 0.0, 0.02));
+  LandmarkEstimate b = estimate(5.0, 0.6);
+  b.covariance << 0.02 * 0.02, 0.0, 0.0, 0.3 * 0.3;
+  map.push_back(b);
+  const std::vector<Landmark> observations = {observation(5.0, 0.25)};
+  AssociationSettings location;
+  location.method = FastSlamAssociation::kLocation;
+  AssociationSettings likelihood;
+  EXPECT_EQ(
+      associate_observations(Pose2(), Eigen::Matrix3d::Zero(), observations, map, location)[0],
+      std::optional<std::size_t>(0));
+  EXPECT_EQ(
+      associate_observations(Pose2(), Eigen::Matrix3d::Zero(), observations, map, likelihood)[0],
+      std::optional<std::size_t>(1));
+}
+
+TEST(AssociateObservations, PoseUncertaintyWidensTheLikelihoodGate) {
+  PersistentArray<LandmarkEstimate> map;
+  map.push_back(estimate(5.0, 0.0, 0.02));
+  const std::vector<Landmark> observations = {observation(5.0, 0.4)};
+  const AssociationSettings settings;
+  EXPECT_FALSE(
+      associate_observations(Pose2(), Eigen::Matrix3d::Zero(), observations, map, settings)[0]);
+  Eigen::Matrix3d pose_covariance = Eigen::Matrix3d::Zero();
+  pose_covariance(2, 2) = 0.05 * 0.05;  // 3° of heading doubt is 0.25 m at 5 m
+  EXPECT_TRUE(associate_observations(Pose2(), pose_covariance, observations, map, settings)[0]);
+}
+
+TEST(GaussianLogLikelihood, MatchesTheDensity) {
+  const Eigen::Matrix2d covariance = Eigen::Vector2d(0.04, 0.01).asDiagonal();
+  const double expected = std::log(std::exp(-0.5 * (0.1 * 0.1 / 0.04 + 0.05 * 0.05 / 0.01)) /
+                                   (2.0 * M_PI * std::sqrt(0.04 * 0.01)));
+  EXPECT_NEAR(gaussian_log_likelihood({0.1, 0.05}, covariance), expected, 1e-12);
+}
+
+}  // namespace
+}  // namespace laserslam
