@@ -1,0 +1,66 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstddef>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "laserslam/navigation/planning_grid.h"
+
+namespace laserslam {
+
+enum class PlanStatus {
+  kFound,
+  kStartOutside,  // start not on the map
+  kGoalOutside,
+  kStartBlocked,  // start within the inflation of an obstacle (no free cell near it)
+  kGoalBlocked,
+  kUnreachable,  // no traversable path joins them
+};
+
+std::string_view describe(PlanStatus status);
+
+struct AStarOptions {
+  // A start or goal within the inflation is moved to the nearest traversable cell within this
+  // distance (a chair parked near a wall must still be able to leave); beyond it, it is blocked.
+  double snap_distance_m = 0.3;
+  // Remove the 8-connected staircase: replace runs of the path by straight segments that stay
+  // traversable and no costlier than the stretch they replace.
+  bool smooth = true;
+  std::size_t max_expansions = 0;  // 0: unlimited
+
+  template <typename Visitor>
+  void visit(Visitor& v) {
+    v("snap_distance_m", snap_distance_m);
+    v("smooth", smooth);
+    v("max_expansions", max_expansions);
+  }
+  void validate() const;
+};
+
+struct PlannedPath {
+  PlanStatus status = PlanStatus::kUnreachable;
+  std::vector<Eigen::Vector2d> waypoints;  // start ... goal (map frame), smoothed if asked
+  std::vector<Cell> cells;                 // the raw 8-connected path
+  double cost = 0.0;                       // Σ step length · cost factor (m)
+  double length_m = 0.0;                   // of `waypoints`
+  std::size_t expansions = 0;
+
+  bool found() const { return status == PlanStatus::kFound; }
+};
+
+// A* on the planning grid: 8-connected (no corner cutting past a non-traversable cell), step
+// cost = length · cost factor, octile-distance heuristic (admissible since every factor is at
+// least 1). Ties are broken by cell index, so the path does not depend on the heap's order.
+PlannedPath plan_path(const PlanningGrid& grid, const Eigen::Vector2d& start_m,
+                      const Eigen::Vector2d& goal_m, const AStarOptions& options = {});
+
+// Whether a planned path still runs on traversable cells of `grid` from `from_index` on.
+bool path_traversable(const PlanningGrid& grid, const std::vector<Eigen::Vector2d>& waypoints,
+                      std::size_t from_index = 0);
+
+double polyline_length_m(const std::vector<Eigen::Vector2d>& points);
+
+}  // namespace laserslam
