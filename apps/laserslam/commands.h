@@ -9,5 +9,8 @@ void add_info_command(CLI::App& app);
 void add_map_command(CLI::App& app);
 void add_scenarios_command(CLI::App& app);
 void add_sim_command(CLI::App& app);
+void add_fastslam_command(CLI::App& app);
+void add_landmarks_command(CLI::App& app);
+void add_navigate_command(CLI::App& app);
 
 }  // namespace laserslam::cli

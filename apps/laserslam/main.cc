@@ -28,6 +28,9 @@ int main(int argc, char** argv) {
   add_map_command(app);
   add_scenarios_command(app);
   add_sim_command(app);
+  add_fastslam_command(app);
+  add_landmarks_command(app);
+  add_navigate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

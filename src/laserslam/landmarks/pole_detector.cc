@@ -12,7 +12,7 @@ namespace laserslam {
 void PoleDetectorOptions::validate() const {
   require_positive(min_radius_m, "min_radius_m");
   require(max_radius_m > min_radius_m, "max_radius_m", "must be > min_radius_m");
-  require_in_range(min_points, 3, 10000, "min_points");
+  require_in_range(min_points, 2, 10000, "min_points");
   require_positive(max_fit_rms_m, "max_fit_rms_m");
   require_positive(range_noise_m, "range_noise_m");
   require_non_negative(min_position_sigma_m, "min_position_sigma_m");

@@ -12,7 +12,10 @@ namespace laserslam {
 struct PoleDetectorOptions {
   double min_radius_m = 0.02;
   double max_radius_m = 0.4;
-  int min_points = 3;
+  // Two beams suffice for an isolated small pole (the width prior fixes its radius): a 12 cm
+  // pole covers two 0.5° beams out to 13 m but three only to 7 m, and on a sidewalk such poles
+  // are often the only landmarks in view.
+  int min_points = 2;
   double max_fit_rms_m = 0.025;
   double range_noise_m = 0.01;
   double min_position_sigma_m = 0.005;

@@ -87,6 +87,15 @@ std::vector<Eigen::Vector2d> smooth_path(const PlanningGrid& grid, const std::ve
 
 PlannedPath plan_path(const PlanningGrid& grid, const Eigen::Vector2d& start_m,
                       const Eigen::Vector2d& goal_m, const AStarOptions& options) {
+  AStarPlanner planner(options);
+  return planner.plan(grid, start_m, goal_m);
+}
+
+AStarPlanner::AStarPlanner(AStarOptions options) : options_(options) { options_.validate(); }
+
+PlannedPath AStarPlanner::plan(const PlanningGrid& grid, const Eigen::Vector2d& start_m,
+                               const Eigen::Vector2d& goal_m) {
+  const AStarOptions& options = options_;
   PlannedPath result;
   const auto failed = [](PlanStatus status) {
     PlannedPath failure;
@@ -105,9 +114,17 @@ PlannedPath plan_path(const PlanningGrid& grid, const Eigen::Vector2d& start_m,
 
   const std::size_t size =
       static_cast<std::size_t>(grid.width()) * static_cast<std::size_t>(grid.height());
-  std::vector<float> g(size, std::numeric_limits<float>::infinity());
-  std::vector<std::uint32_t> parent(size, std::numeric_limits<std::uint32_t>::max());
-  std::vector<std::uint8_t> closed(size, 0);
+  if (stamp_.size() != size || generation_ == std::numeric_limits<std::uint32_t>::max()) {
+    g_.assign(size, 0.0F);
+    parent_.assign(size, 0);
+    stamp_.assign(size, 0);
+    closed_.assign(size, 0);
+    generation_ = 0;
+  }
+  const std::uint32_t generation = ++generation_;
+  const auto g_of = [&](std::size_t i) {
+    return stamp_[i] == generation ? g_[i] : std::numeric_limits<float>::infinity();
+  };
   const double r = grid.resolution_m();
   const auto heuristic = [&](const Cell& c) {
     const double dx = std::abs(c.x - goal->x);
@@ -117,7 +134,8 @@ PlannedPath plan_path(const PlanningGrid& grid, const Eigen::Vector2d& start_m,
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
   const std::size_t start_index = grid.index(*start);
   const std::size_t goal_index = grid.index(*goal);
-  g[start_index] = 0.0F;
+  g_[start_index] = 0.0F;
+  stamp_[start_index] = generation;
   open.push({heuristic(*start), static_cast<std::uint32_t>(start_index)});
   constexpr std::array<std::array<int, 2>, 8> kSteps = {
       {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}}};
@@ -126,8 +144,8 @@ PlannedPath plan_path(const PlanningGrid& grid, const Eigen::Vector2d& start_m,
   while (!open.empty()) {
     const Open top = open.top();
     open.pop();
-    if (closed[top.index] != 0) continue;
-    closed[top.index] = 1;
+    if (closed_[top.index] == generation) continue;
+    closed_[top.index] = generation;
     ++result.expansions;
     if (top.index == goal_index) {
       found = true;
@@ -146,12 +164,13 @@ PlannedPath plan_path(const PlanningGrid& grid, const Eigen::Vector2d& start_m,
         continue;
       }
       const std::size_t next_index = grid.index(next);
-      if (closed[next_index] != 0) continue;
+      if (closed_[next_index] == generation) continue;
       const double length = diagonal ? r * std::numbers::sqrt2 : r;
-      const double cost = g[top.index] + length * 0.5 * (here_cost + grid.cost_factor(next));
-      if (cost < g[next_index]) {
-        g[next_index] = static_cast<float>(cost);
-        parent[next_index] = top.index;
+      const double cost = g_[top.index] + length * 0.5 * (here_cost + grid.cost_factor(next));
+      if (cost < g_of(next_index)) {
+        g_[next_index] = static_cast<float>(cost);
+        stamp_[next_index] = generation;
+        parent_[next_index] = top.index;
         open.push({cost + heuristic(next), static_cast<std::uint32_t>(next_index)});
       }
     }
@@ -163,10 +182,10 @@ PlannedPath plan_path(const PlanningGrid& grid, const Eigen::Vector2d& start_m,
   for (std::uint32_t i = static_cast<std::uint32_t>(goal_index);;) {
     result.cells.push_back({static_cast<int>(i % width), static_cast<int>(i / width)});
     if (i == start_index) break;
-    i = parent[i];
+    i = parent_[i];
   }
   std::reverse(result.cells.begin(), result.cells.end());
-  result.cost = g[goal_index];
+  result.cost = g_[goal_index];
   result.status = PlanStatus::kFound;
   // The path starts and ends where asked unless those points were snapped off an obstacle.
   const Eigen::Vector2d from = grid.traversable(start_cell) ? start_m : grid.center(*start);

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -54,6 +55,24 @@ struct PlannedPath {
 // A* on the planning grid: 8-connected (no corner cutting past a non-traversable cell), step
 // cost = length · cost factor, octile-distance heuristic (admissible since every factor is at
 // least 1). Ties are broken by cell index, so the path does not depend on the heap's order.
+// The planner keeps its per-cell scratch arrays between calls (a replanning robot plans on
+// grids of one size many times); a generation stamp marks which entries the current search set.
+class AStarPlanner {
+ public:
+  explicit AStarPlanner(AStarOptions options = {});
+  PlannedPath plan(const PlanningGrid& grid, const Eigen::Vector2d& start_m,
+                   const Eigen::Vector2d& goal_m);
+
+ private:
+  AStarOptions options_;
+  std::vector<float> g_;
+  std::vector<std::uint32_t> parent_;
+  std::vector<std::uint32_t> stamp_;   // == generation_: g_ and parent_ are set
+  std::vector<std::uint32_t> closed_;  // == generation_: expanded
+  std::uint32_t generation_ = 0;
+};
+
+// One-off planning (allocates the scratch arrays).
 PlannedPath plan_path(const PlanningGrid& grid, const Eigen::Vector2d& start_m,
                       const Eigen::Vector2d& goal_m, const AStarOptions& options = {});
 

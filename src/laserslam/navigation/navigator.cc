@@ -45,12 +45,15 @@ double project(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::
 }  // namespace
 
 Navigator::Navigator(const NavigatorOptions& options, const Eigen::Vector2d& goal_m)
-    : options_((options.validate(), options)), goal_(goal_m), vfh_(options.vfh) {}
+    : options_((options.validate(), options)),
+      goal_(goal_m),
+      vfh_(options.vfh),
+      planner_(options.astar) {}
 
 bool Navigator::plan(const Pose2& pose, const PlanningGrid& grid, double time_s) {
   ++plans_;
   last_plan_s_ = time_s;
-  const PlannedPath planned = plan_path(grid, pose.translation(), goal_, options_.astar);
+  const PlannedPath planned = planner_.plan(grid, pose.translation(), goal_);
   last_status_ = planned.status;
   if (!planned.found()) return false;
   path_ = planned.waypoints;
@@ -65,7 +68,8 @@ double Navigator::remaining_m(const Pose2& pose) const {
   const double t = project(pose.translation(), path_[i], path_[i + 1]);
   const Eigen::Vector2d at = path_[i] + t * (path_[i + 1] - path_[i]);
   double remaining = (path_[i + 1] - at).norm();
-  for (std::size_t k = i + 1; k + 1 < path_.size(); ++k) remaining += (path_[k + 1] - path_[k]).norm();
+  for (std::size_t k = i + 1; k + 1 < path_.size(); ++k)
+    remaining += (path_[k + 1] - path_[k]).norm();
   return remaining;
 }
 
@@ -151,8 +155,7 @@ NavigationCommand Navigator::update(double time_s, const Pose2& pose, const Lase
     }
     best_remaining_m_ = remaining_m(pose);
   }
-  const Eigen::Vector2d target =
-      options_.use_planner ? lookahead_point(pose) : goal_;
+  const Eigen::Vector2d target = options_.use_planner ? lookahead_point(pose) : goal_;
   const Eigen::Vector2d in_base = pose.inverse() * target;
   command.steering = vfh_.steer(scan, std::atan2(in_base.y(), in_base.x()), speed_mps);
   command.speed_mps = command.steering.speed_mps;

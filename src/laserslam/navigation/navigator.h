@@ -22,8 +22,8 @@ struct NavigatorOptions {
   AStarOptions astar;
   double lookahead_m = 1.5;
   double goal_tolerance_m = 0.3;
-  double replan_period_s = 3.0;        // replan on the newest map this often anyway
-  double max_path_deviation_m = 1.0;   // further off the path: replan from here
+  double replan_period_s = 3.0;       // replan on the newest map this often anyway
+  double max_path_deviation_m = 1.0;  // further off the path: replan from here
   // No progress (remaining distance down by progress_m) for this long: replan; still none
   // after as long again: stuck.
   double stuck_time_s = 10.0;
@@ -83,6 +83,7 @@ class Navigator {
   NavigatorOptions options_;
   Eigen::Vector2d goal_;
   VectorFieldHistogram vfh_;
+  AStarPlanner planner_;
   std::vector<Eigen::Vector2d> path_;
   std::vector<std::vector<Eigen::Vector2d>> history_;
   std::size_t segment_ = 0;  // path segment the chair is on

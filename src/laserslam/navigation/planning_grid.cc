@@ -78,13 +78,74 @@ PlanningGrid PlanningGrid::from_occupancy(const OccupancyGrid& grid, const Eigen
 PlanningGrid PlanningGrid::with_obstacles_from(const OccupancyGrid& grid) const {
   std::vector<std::uint8_t> blocked = blocked_;
   const double threshold = options_.occupied_probability;
-  for (int y = 0; y < height_; ++y) {
-    for (int x = 0; x < width_; ++x) {
-      const Cell cell = grid.cell_of(center({x, y}));
-      if (grid.is_known(cell) && grid.probability(cell) >= threshold) blocked[index({x, y})] = 1;
+  // Only the observed part of the occupancy grid can add obstacles.
+  if (const auto bounds = grid.known_bounds()) {
+    for (int y = bounds->first.y; y <= bounds->second.y; ++y) {
+      for (int x = bounds->first.x; x <= bounds->second.x; ++x) {
+        const Cell source{x, y};
+        if (!grid.is_known(source) || grid.probability(source) < threshold) continue;
+        const Cell cell = cell_of(grid.cell_center(source));
+        if (contains(cell)) blocked[index(cell)] = 1;
+      }
     }
   }
   return {std::move(blocked), width_, height_, resolution_m_, origin_m_, options_};
+}
+
+bool PlanningGrid::reset_obstacles(const std::vector<std::uint8_t>& base,
+                                   const OccupancyGrid& grid) {
+  require(base.size() == blocked_.size(), "base", "obstacle raster has the wrong size");
+  std::vector<std::uint8_t> blocked = base;
+  if (const auto bounds = grid.known_bounds()) {
+    for (int y = bounds->first.y; y <= bounds->second.y; ++y) {
+      for (int x = bounds->first.x; x <= bounds->second.x; ++x) {
+        const Cell source{x, y};
+        if (!grid.is_known(source) || grid.probability(source) < options_.occupied_probability) {
+          continue;
+        }
+        const Cell cell = cell_of(grid.cell_center(source));
+        if (contains(cell)) blocked[index(cell)] = 1;
+      }
+    }
+  }
+  // Obstacles only added: clearances can only fall, and only within comfort_distance_m of a new
+  // obstacle does that change a cost or traversability, so only those discs are updated.
+  std::vector<std::size_t> added;
+  for (std::size_t i = 0; i < blocked.size(); ++i) {
+    if (blocked[i] == blocked_[i]) continue;
+    if (blocked[i] == 0) {  // one removed: recompute everything
+      blocked_ = std::move(blocked);
+      compute_costs();
+      return true;
+    }
+    added.push_back(i);
+  }
+  if (added.empty()) return false;
+  const int reach = static_cast<int>(std::ceil(options_.comfort_distance_m / resolution_m_)) + 1;
+  if (added.size() * static_cast<std::size_t>((2 * reach + 1) * (2 * reach + 1)) >
+      blocked.size() / 4) {
+    blocked_ = std::move(blocked);
+    compute_costs();
+    return true;
+  }
+  blocked_ = std::move(blocked);
+  const auto w = static_cast<std::size_t>(width_);
+  for (const std::size_t i : added) {
+    const int cx = static_cast<int>(i % w);
+    const int cy = static_cast<int>(i / w);
+    for (int dy = -reach; dy <= reach; ++dy) {
+      for (int dx = -reach; dx <= reach; ++dx) {
+        const Cell cell{cx + dx, cy + dy};
+        if (!contains(cell)) continue;
+        const double distance = std::max(
+            0.0, (std::sqrt(static_cast<double>(dx * dx + dy * dy)) - 0.5) * resolution_m_);
+        const std::size_t k = index(cell);
+        if (distance >= clearance_m_[k]) continue;
+        set_clearance(k, dx == 0 && dy == 0 ? 0.0 : distance);
+      }
+    }
+  }
+  return true;
 }
 
 Cell PlanningGrid::cell_of(const Eigen::Vector2d& point_m) const {
@@ -102,21 +163,24 @@ void PlanningGrid::compute_costs() {
   clearance_m_.resize(squared.size());
   cost_factor_.resize(squared.size());
   traversable_.resize(squared.size());
-  const double inflation = inflation_m();
-  const double comfort = options_.comfort_distance_m;
   for (std::size_t i = 0; i < squared.size(); ++i) {
     // Centre-to-centre distance less half a cell: the distance to the obstacle cell's edge.
-    const double clearance =
-        std::max(0.0, (std::sqrt(static_cast<double>(squared[i])) - 0.5) * resolution_m_);
-    clearance_m_[i] = static_cast<float>(clearance);
-    traversable_[i] = clearance >= inflation ? 1 : 0;
-    double factor = 1.0;
-    if (clearance < comfort && comfort > inflation) {
-      const double closeness = std::clamp((comfort - clearance) / (comfort - inflation), 0.0, 1.0);
-      factor += options_.wall_cost_weight * closeness * closeness;
-    }
-    cost_factor_[i] = static_cast<float>(factor);
+    set_clearance(
+        i, std::max(0.0, (std::sqrt(static_cast<double>(squared[i])) - 0.5) * resolution_m_));
   }
+}
+
+void PlanningGrid::set_clearance(std::size_t i, double clearance) {
+  const double inflation = inflation_m();
+  const double comfort = options_.comfort_distance_m;
+  clearance_m_[i] = static_cast<float>(clearance);
+  traversable_[i] = clearance >= inflation ? 1 : 0;
+  double factor = 1.0;
+  if (clearance < comfort && comfort > inflation) {
+    const double closeness = std::clamp((comfort - clearance) / (comfort - inflation), 0.0, 1.0);
+    factor += options_.wall_cost_weight * closeness * closeness;
+  }
+  cost_factor_[i] = static_cast<float>(factor);
 }
 
 double PlanningGrid::segment_cost(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {

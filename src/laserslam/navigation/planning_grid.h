@@ -53,6 +53,10 @@ class PlanningGrid {
                                      const PlanningGridOptions& options);
   // The union of this grid's obstacles and the occupancy grid's (same raster).
   PlanningGrid with_obstacles_from(const OccupancyGrid& grid) const;
+  // In place: obstacles := `base` (a raster of this size) ∪ the occupancy grid's occupied cells;
+  // distances and costs are recomputed only when that changes anything. Returns whether it did.
+  bool reset_obstacles(const std::vector<std::uint8_t>& base, const OccupancyGrid& grid);
+  const std::vector<std::uint8_t>& obstacle_cells() const { return blocked_; }
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -88,6 +92,7 @@ class PlanningGrid {
 
  private:
   void compute_costs();
+  void set_clearance(std::size_t index, double clearance_m);
 
   std::vector<std::uint8_t> blocked_;
   int width_;

@@ -28,6 +28,8 @@ void FastSlamOptions::validate() const {
   require_non_negative(occlusion_margin_m, "occlusion_margin_m");
   require_positive(max_observation_range_m, "max_observation_range_m");
   require_in_range(observation_noise_floor_m, 0.0, 10.0, "observation_noise_floor_m");
+  require_non_negative(update_min_travel_m, "update_min_travel_m");
+  require_non_negative(update_min_rotation_deg, "update_min_rotation_deg");
 }
 
 std::vector<Landmark> to_base_frame(const std::vector<Landmark>& in_laser,
@@ -186,27 +188,52 @@ FastSlam::ParticleUpdate FastSlam::update_particle(FastSlamParticle& particle, c
     // matched observation (an EKF update of the pose), sample from the result, and weigh by how
     // well the prediction explained the observations.
     const Pose2 predicted = moved;
-    const Eigen::Matrix3d prior = motion_.covariance(particle.pose, delta);
+    // Without lateral noise the motion covariance has rank 2; the floor (1 mm, 0.06°) only
+    // keeps its inverse finite.
+    Eigen::Matrix3d prior = motion_.covariance(particle.pose, delta);
+    prior += Eigen::Vector3d(1e-6, 1e-6, 1e-6).asDiagonal();
     matches = associate_observations(predicted, prior + spread, observations, particle.landmarks,
                                      settings);
-    Eigen::Vector3d mean(predicted.x(), predicted.y(), predicted.theta());
-    Eigen::Matrix3d covariance = prior;
-    bool any_match = false;
+    // The proposal's mean and covariance: the MAP pose under the motion prior and all matched
+    // observations, by Gauss-Newton (an iterated EKF): a single linearisation at the predicted
+    // pose is poor when the prior's heading doubt is large, and sequential updates freeze the
+    // covariance before the mean has converged.
+    std::vector<std::size_t> matched;
     for (std::size_t i = 0; i < observations.size(); ++i) {
-      if (!matches[i]) continue;
-      any_match = true;
-      const LandmarkEstimate& landmark = particle.landmarks[*matches[i]];
+      if (matches[i]) matched.push_back(i);
+    }
+    const bool any_match = !matched.empty();
+    const Eigen::Vector3d prior_mean(predicted.x(), predicted.y(), predicted.theta());
+    Eigen::Vector3d mean = prior_mean;
+    Eigen::Matrix3d covariance = prior;
+    const Eigen::Matrix3d prior_information =
+        (prior + Eigen::Matrix3d::Identity() * 1e-12).inverse();
+    for (int iteration = 0; any_match && iteration < 5; ++iteration) {
       const Pose2 at(mean.x(), mean.y(), mean.z());
-      const Eigen::Matrix<double, 2, 3> h_x = observation_pose_jacobian(at, landmark.mean);
-      const Eigen::Matrix2d h_m = observation_landmark_jacobian(at);
-      const Eigen::Matrix2d s =
-          h_m * landmark.covariance * h_m.transpose() + observations[i].covariance;
-      const Eigen::Matrix<double, 3, 2> gain =
-          covariance * h_x.transpose() * (h_x * covariance * h_x.transpose() + s).inverse();
-      mean += gain * (observations[i].position_m - predict_observation(at, landmark.mean));
-      covariance = (Eigen::Matrix3d::Identity() - gain * h_x) * covariance;
-      covariance = 0.5 * (covariance + covariance.transpose());
-      // Weight: the observation under the prior prediction.
+      Eigen::Matrix3d information = prior_information;
+      Eigen::Vector3d gradient = prior_information * (prior_mean - mean);
+      gradient.z() = prior_information.row(2).dot(
+          Eigen::Vector3d(prior_mean.x() - mean.x(), prior_mean.y() - mean.y(),
+                          normalize_angle(prior_mean.z() - mean.z())));
+      for (const std::size_t i : matched) {
+        const LandmarkEstimate& landmark = particle.landmarks[*matches[i]];
+        const Eigen::Matrix<double, 2, 3> h_x = observation_pose_jacobian(at, landmark.mean);
+        const Eigen::Matrix2d h_m = observation_landmark_jacobian(at);
+        const Eigen::Matrix2d s_inverse =
+            (h_m * landmark.covariance * h_m.transpose() + observations[i].covariance).inverse();
+        information += h_x.transpose() * s_inverse * h_x;
+        gradient += h_x.transpose() * s_inverse *
+                    (observations[i].position_m - predict_observation(at, landmark.mean));
+      }
+      covariance = information.inverse();
+      const Eigen::Vector3d step = covariance * gradient;
+      mean += step;
+      if (step.head<2>().norm() < 1e-6 && std::abs(step.z()) < 1e-7) break;
+    }
+    covariance = 0.5 * (covariance + covariance.transpose());
+    for (const std::size_t i : matched) {
+      // Weight: the observation under the prior prediction (Montemerlo et al. 2003, eq. 22).
+      const LandmarkEstimate& landmark = particle.landmarks[*matches[i]];
       const Eigen::Matrix<double, 2, 3> h_prior =
           observation_pose_jacobian(predicted, landmark.mean);
       const Eigen::Matrix2d h_m_prior = observation_landmark_jacobian(predicted);
@@ -305,9 +332,29 @@ std::size_t FastSlam::merge_duplicates(FastSlamParticle& particle,
   return merged;
 }
 
-FastSlamStepStats FastSlam::step(double timestamp_s, const Pose2& odometry_delta,
+FastSlamStepStats FastSlam::step(double timestamp_s, const Pose2& odometry_step,
                                  const std::vector<Landmark>& observations,
                                  const SensorView& view) {
+  pending_ = pending_ * odometry_step;
+  pending_travel_m_ += odometry_step.translation().norm();
+  pending_rotation_rad_ += std::abs(odometry_step.theta());
+  if (pending_travel_m_ < options_.update_min_travel_m &&
+      pending_rotation_rad_ < deg_to_rad(options_.update_min_rotation_deg)) {
+    // Not far enough yet: every particle's path just follows the odometry.
+    for (auto& particle : particles_) {
+      particle.path = std::make_shared<const FastSlamParticle::PathNode>(
+          FastSlamParticle::PathNode{{timestamp_s, particle.pose * pending_}, particle.path});
+    }
+    ++steps_;
+    FastSlamStepStats stats;
+    stats.effective_sample_size = static_cast<double>(particles_.size());
+    return stats;
+  }
+  const Pose2 odometry_delta = pending_;
+  pending_ = Pose2();
+  pending_travel_m_ = 0.0;
+  pending_rotation_rad_ = 0.0;
+  ++updates_;
   std::vector<Landmark> used;
   for (const Landmark& observation : observations) {
     if (observation.position_m.norm() > options_.max_observation_range_m) continue;
@@ -331,6 +378,7 @@ FastSlamStepStats FastSlam::step(double timestamp_s, const Pose2& odometry_delta
                                  odometry_delta, used, view);
   });
   FastSlamStepStats stats;
+  stats.updated = true;
   stats.observations = used.size();
   // Normalised weights, the best particle and the effective sample size.
   double max_log = -HUGE_VAL;

@@ -36,7 +36,7 @@ struct FastSlamOptions {
   int particles = 100;
   std::uint64_t seed = 1;
   FastSlamMotionOptions motion;
-  FastSlamAssociation association = FastSlamAssociation::kMaximumLikelihood;
+  FastSlamAssociation association = FastSlamAssociation::kLocation;
   double location_gate_m = 0.6;
   // Mahalanobis distance (not squared) of the ML gate; its likelihood is also the weight of an
   // observation that starts a new landmark (the new-landmark threshold p0).
@@ -47,7 +47,7 @@ struct FastSlamOptions {
   // particle cloud (its weighted pose covariance) as pose uncertainty; the weights do not.
   bool gate_with_particle_spread = true;
   // FastSLAM 2.0: sample each pose from the motion prior refined by the matched observations.
-  bool fastslam2 = false;
+  bool fastslam2 = true;
   double resample_threshold = 0.5;  // resample when N_eff < this · N
   // A landmark is missed when it should have been seen (in the field of view, within range, not
   // behind what the laser hit) but was not. One seen fewer than min_hits_to_keep times and
@@ -66,8 +66,15 @@ struct FastSlamOptions {
   // nor the scan's motion. It also keeps the weights of a particle filter whose motion noise is
   // much larger than the sensor noise from collapsing onto one or two particles every step.
   double observation_noise_floor_m = 0.01;
+  // Update only once the platform has moved this far or turned this much since the last
+  // update (GMapping's linearUpdate/angularUpdate); scans in between only carry the odometry
+  // forward. Every update draws motion noise and usually resamples, and each resampling
+  // narrows the particles' common past: at 10 Hz and walking pace, updating on every scan lets
+  // the map drift with the injected noise.
+  double update_min_travel_m = 0.0;
+  double update_min_rotation_deg = 0.0;
   // Observations further than this are not used (far corners and poles are the least accurate).
-  double max_observation_range_m = 15.0;
+  double max_observation_range_m = 18.0;
 
   template <typename Visitor>
   void visit(Visitor& v) {
@@ -86,6 +93,8 @@ struct FastSlamOptions {
     v("visibility_margin_m", visibility_margin_m);
     v("occlusion_margin_m", occlusion_margin_m);
     v("observation_noise_floor_m", observation_noise_floor_m);
+    v("update_min_travel_m", update_min_travel_m);
+    v("update_min_rotation_deg", update_min_rotation_deg);
     v("max_observation_range_m", max_observation_range_m);
   }
   void validate() const;
@@ -142,6 +151,7 @@ struct FastSlamStepStats {
   std::size_t merged_landmarks = 0;
   double effective_sample_size = 0.0;
   bool resampled = false;
+  bool updated = false;  // false: the scan only carried the odometry forward
 };
 
 // FastSLAM (Montemerlo et al. 2002; 2.0: 2003): a particle filter over the platform's path in
@@ -162,7 +172,9 @@ class FastSlam {
 
   const std::vector<FastSlamParticle>& particles() const { return particles_; }
   const FastSlamParticle& best_particle() const { return particles_[best_]; }
-  Pose2 best_pose() const { return best_particle().pose; }
+  // The best particle's pose, carried forward by the odometry since its last update.
+  Pose2 best_pose() const { return best_particle().pose * pending_; }
+  std::size_t updates() const { return updates_; }
   Trajectory best_trajectory() const;
   // The best particle's live landmarks.
   std::vector<LandmarkEstimate> best_landmarks() const;
@@ -197,6 +209,10 @@ class FastSlam {
   std::size_t best_ = 0;
   std::size_t steps_ = 0;
   std::size_t resamplings_ = 0;
+  std::size_t updates_ = 0;
+  Pose2 pending_;  // odometry since the last update
+  double pending_travel_m_ = 0.0;
+  double pending_rotation_rad_ = 0.0;
 };
 
 }  // namespace laserslam

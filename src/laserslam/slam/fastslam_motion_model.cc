@@ -12,6 +12,7 @@ void FastSlamMotionOptions::validate() const {
   require_in_range(alpha1_distance_per_m, 0.0, 10.0, "alpha1_distance_per_m");
   require_in_range(alpha2_heading_per_rad, 0.0, 10.0, "alpha2_heading_per_rad");
   require_in_range(heading_noise_per_m, 0.0, 10.0, "heading_noise_per_m");
+  require_in_range(lateral_noise_per_m, 0.0, 10.0, "lateral_noise_per_m");
   require_in_range(rotation_per_rotation, 0.0, 10.0, "rotation_per_rotation");
   require_in_range(rotation_per_translation, 0.0, 10.0, "rotation_per_translation");
   require_in_range(translation_per_translation, 0.0, 10.0, "translation_per_translation");
@@ -51,10 +52,14 @@ Pose2 apply(const Pose2& pose, const RotateTranslateRotate& u) {
           normalize_angle(pose.theta() + u.rot1 + u.rot2)};
 }
 
-// Distance-heading: d along the mean heading of the step (θ + Δθ/2), then the full turn.
-Pose2 apply_distance_heading(const Pose2& pose, double distance, double turn) {
+// Distance-heading: d along the mean heading of the step (θ + Δθ/2), `lateral` across it, then
+// the full turn.
+Pose2 apply_distance_heading(const Pose2& pose, double distance, double turn,
+                             double lateral = 0.0) {
   const double heading = pose.theta() + turn / 2.0;
-  return {pose.x() + distance * std::cos(heading), pose.y() + distance * std::sin(heading),
+  const double c = std::cos(heading);
+  const double s = std::sin(heading);
+  return {pose.x() + distance * c - lateral * s, pose.y() + distance * s + lateral * c,
           normalize_angle(pose.theta() + turn)};
 }
 
@@ -81,8 +86,12 @@ Pose2 FastSlamMotionModel::sample(const Pose2& pose, const Pose2& delta, Rng& rn
     const double sigma_d = o.alpha1_distance_per_m * std::abs(d);
     const double sigma_turn =
         o.alpha2_heading_per_rad * std::abs(turn) + o.heading_noise_per_m * std::abs(d);
-    return apply_distance_heading(pose, d + sigma_d * standard_normal(rng),
-                                  turn + sigma_turn * standard_normal(rng));
+    const double noisy_d = d + sigma_d * standard_normal(rng);
+    const double noisy_turn = turn + sigma_turn * standard_normal(rng);
+    const double lateral = o.lateral_noise_per_m > 0.0
+                               ? o.lateral_noise_per_m * std::abs(d) * standard_normal(rng)
+                               : 0.0;
+    return apply_distance_heading(pose, noisy_d, noisy_turn, lateral);
   }
   RotateTranslateRotate u = decompose(delta);
   const double rot1 = std::abs(normalize_angle(u.rot1));
@@ -118,6 +127,8 @@ Eigen::Matrix3d FastSlamMotionModel::covariance(const Pose2& pose, const Pose2& 
         o.alpha1_distance_per_m * std::abs(d));
     add([&](double e) { return apply_distance_heading(pose, d, turn + e); },
         o.alpha2_heading_per_rad * std::abs(turn) + o.heading_noise_per_m * std::abs(d));
+    add([&](double e) { return apply_distance_heading(pose, d, turn, e); },
+        o.lateral_noise_per_m * std::abs(d));
   } else {
     const RotateTranslateRotate u = decompose(delta);
     const double rot1 = std::abs(u.rot1);

@@ -33,6 +33,9 @@ struct FastSlamMotionOptions {
   double alpha1_distance_per_m = 0.05;   // σ_d / |d|
   double alpha2_heading_per_rad = 0.05;  // σ_θ / |Δθ|
   double heading_noise_per_m = 0.02;     // rad of σ_θ per metre driven
+  // Sideways slip (σ across the direction of travel per metre). 0 keeps the paper's two noise
+  // terms; then the model's covariance has rank 2 (position and heading move together).
+  double lateral_noise_per_m = 0.0;
   // Odometry model (Thrun's α1..α4): rotation noise from rotation and from translation,
   // translation noise from translation and from rotation.
   double rotation_per_rotation = 0.05;
@@ -46,6 +49,7 @@ struct FastSlamMotionOptions {
     v("alpha1_distance_per_m", alpha1_distance_per_m);
     v("alpha2_heading_per_rad", alpha2_heading_per_rad);
     v("heading_noise_per_m", heading_noise_per_m);
+    v("lateral_noise_per_m", lateral_noise_per_m);
     v("rotation_per_rotation", rotation_per_rotation);
     v("rotation_per_translation", rotation_per_translation);
     v("translation_per_translation", translation_per_translation);

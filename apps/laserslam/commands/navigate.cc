@@ -1,0 +1,114 @@
+// laserslam navigate --scenario wheelchair-outdoor [--goal X,Y] [--seed N] --out DIR: the
+// wheelchair's closed loop (localization → steering → navigation) on the simulator.
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <sstream>
+
+#include "cli.h"
+#include "commands.h"
+#include "laserslam/io/atomic_file.h"
+#include "laserslam/pipelines/navigation_run.h"
+#include "laserslam/sim/scenarios.h"
+#include "laserslam/sim/worlds.h"
+
+namespace laserslam::cli {
+namespace {
+
+struct NavigateArguments {
+  std::string scenario;
+  std::string out;
+  std::vector<double> goal;
+  std::vector<double> start;
+  std::uint64_t seed = 1;
+  bool quiet = false;
+  ConfigArguments config;
+};
+
+std::string format_point(const Eigen::Vector2d& p) {
+  std::ostringstream text;
+  text.precision(4);
+  text << "(" << p.x() << ", " << p.y() << ")";
+  return text.str();
+}
+
+}  // namespace
+
+void add_navigate_command(CLI::App& app) {
+  auto arguments = std::make_shared<NavigateArguments>();
+  CLI::App* command = app.add_subcommand(
+      "navigate",
+      "Drive the simulated wheelchair to a goal: FastSLAM localization, VFH+ steering, A* "
+      "navigation; navigation.png, laser.log, trajectories, metrics.json");
+  command->add_option("--scenario", arguments->scenario, "A robot scenario (wheelchair-outdoor)")
+      ->required();
+  command->add_option("--out", arguments->out, "Output folder")->required();
+  command
+      ->add_option("--goal", arguments->goal, "Goal X,Y in metres (default: drawn from the seed)")
+      ->delimiter(',')
+      ->expected(2);
+  command
+      ->add_option("--start", arguments->start,
+                   "Start X,Y,HEADING_DEG (default: drawn from the seed; with --goal and no "
+                   "--start, the scenario's route start)")
+      ->delimiter(',')
+      ->expected(3);
+  command->add_option("--seed", arguments->seed, "Seed of the task and every noise source");
+  command->add_flag("--quiet", arguments->quiet, "No progress output");
+  arguments->config.add_to(*command);
+  command->callback([arguments] {
+    ScenarioOptions scenario = scenario_defaults(arguments->scenario);
+    if (scenario.platform != Platform::kRobot) {
+      throw ConfigError("--scenario", "'" + arguments->scenario +
+                                          "' is not a robot scenario (try wheelchair-outdoor)");
+    }
+    scenario.seed = arguments->seed;
+    NavigationRunOptions options = arguments->config.load(NavigationRunOptions{});
+    options.fastslam.seed = arguments->seed;
+    for (const double v : arguments->goal) {
+      if (!std::isfinite(v)) throw ConfigError("--goal", "coordinates must be finite numbers");
+    }
+    for (const double v : arguments->start) {
+      if (!std::isfinite(v)) throw ConfigError("--start", "values must be finite numbers");
+    }
+    const NavigationSite site = make_navigation_site(scenario, options);
+    NavigationTask task;
+    if (arguments->goal.empty() && arguments->start.empty()) {
+      const auto drawn = random_task(site, options, arguments->seed);
+      if (!drawn)
+        throw CommandFailed(kTaskFailed, "no reachable start and goal found for this seed");
+      task = *drawn;
+    } else {
+      if (arguments->goal.empty()) throw ConfigError("--start", "needs --goal as well");
+      task.goal = {arguments->goal[0], arguments->goal[1]};
+      task.start = arguments->start.empty() ? Pose2(urban_loop().front(), 0.0)
+                                            : Pose2(arguments->start[0], arguments->start[1],
+                                                    arguments->start[2] * std::numbers::pi / 180.0);
+    }
+    // Bad goals are the task's failure, said before anything runs.
+    const ShortestPath check = shortest_path(site, task.start.translation(), task.goal);
+    if (check.status != PlanStatus::kFound) {
+      const std::string where =
+          check.status == PlanStatus::kStartOutside || check.status == PlanStatus::kStartBlocked
+              ? " start " + format_point(task.start.translation())
+              : " goal " + format_point(task.goal);
+      throw CommandFailed(kTaskFailed, std::string(describe(check.status)) + ":" + where);
+    }
+    prepare_output_directory(arguments->out);
+    ProgressReporter progress("navigating", "cycles", !arguments->quiet);
+    const NavigationRunResult result =
+        run_navigation(scenario, site, task, options, progress.callback());
+    progress.finish();
+    write_navigation_outputs(arguments->out, result, site);
+    if (!arguments->quiet) {
+      std::printf("%s -> %s: %s; written to %s\n", format_point(task.start.translation()).c_str(),
+                  format_point(task.goal).c_str(), result.summary().c_str(),
+                  arguments->out.c_str());
+    }
+    if (!result.reached) {
+      throw CommandFailed(kTaskFailed, "goal not reached: " + result.summary());
+    }
+  });
+}
+
+}  // namespace laserslam::cli
