@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
   };
   for (const bool noisy : {false, true}) {
     std::printf("\nwheelchair-outdoor, %s odometry, %d particles, %d seeds\n",
-                noisy ? "noisy (2 %% scale, 3 %% turn scale, 2x noise)" : "scenario", particles,
+                noisy ? "noisy (2 % scale, 3 % turn scale, 2x noise)" : "scenario", particles,
                 seeds);
     std::printf("%-20s %12s %12s %12s %12s %10s %10s\n", "setting", "slam_rmse_m", "max_slam_m",
                 "odom_rmse_m", "ratio_min", "lm_rmse_m", "ms/scan");
