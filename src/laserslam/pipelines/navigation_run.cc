@@ -98,10 +98,12 @@ std::optional<NavigationTask> random_task(const NavigationSite& site,
                                           const NavigationRunOptions& options, std::uint64_t seed) {
   const PlanningGrid& roomy = *site.roomy;
   Rng rng = make_rng(seed, 0x7A5C);
-  // Inside the raster's margin: tasks lie between the site's objects, not at its border.
-  const Eigen::Vector2d low = site.truth.origin_m + Eigen::Vector2d(2.0, 2.0);
-  const Eigen::Vector2d size(site.truth.image.width * site.truth.resolution_m - 4.0,
-                             site.truth.image.height * site.truth.resolution_m - 4.0);
+  // Well inside the raster: tasks lie between the site's objects, not at its open border, where
+  // a chair starting with its back to the goal could leave the map while it turns.
+  constexpr double kInset = 6.0;
+  const Eigen::Vector2d low = site.truth.origin_m + Eigen::Vector2d(kInset, kInset);
+  const Eigen::Vector2d size(site.truth.image.width * site.truth.resolution_m - 2.0 * kInset,
+                             site.truth.image.height * site.truth.resolution_m - 2.0 * kInset);
   const auto draw = [&]() -> std::optional<Eigen::Vector2d> {
     for (int attempt = 0; attempt < 1000; ++attempt) {
       const Eigen::Vector2d p =
