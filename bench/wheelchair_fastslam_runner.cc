@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
           scenario.odometry.rotation_noise_rad_per_sqrt_rad = 0.04;
         }
         ScenarioRun run = make_scenario(scenario);
-        const auto truth = world_landmarks(run.world->world(), scenario.laser_mount.z_m);
+        const auto truth = landmark_truth(run.world->world(), scenario.laser_mount.z_m);
         FastSlamJobOptions options;
         options.fastslam.particles = particles;
         options.fastslam.seed = static_cast<std::uint64_t>(seed);

@@ -25,7 +25,7 @@ FastSlamJobResult run_loop(FastSlamAssociation association, std::uint64_t seed) 
   // and 2.5 scans a second (a quarter of the LMS100's rate) to keep the test short.
   scenario.laser.scan_rate_hz = 2.5;
   ScenarioRun run = make_scenario(scenario);
-  const auto truth = world_landmarks(run.world->world(), scenario.laser_mount.z_m);
+  const auto truth = landmark_truth(run.world->world(), scenario.laser_mount.z_m);
   FastSlamJobOptions options;
   options.fastslam.particles = 20;
   options.fastslam.seed = seed;

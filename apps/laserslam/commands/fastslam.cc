@@ -67,7 +67,7 @@ void add_fastslam_command(CLI::App& app) {
     std::optional<std::vector<Landmark>> truth;
     if (!arguments->scenario.empty()) {
       const ScenarioOptions scenario = scenario_defaults(arguments->scenario);
-      truth = world_landmarks(scenario_world(scenario)->world(), scenario.laser_mount.z_m);
+      truth = landmark_truth(scenario_world(scenario)->world(), scenario.laser_mount.z_m);
     }
     LogSourceOptions log_options;
     log_options.carmen.skip_bad_lines = arguments->skip_bad_lines;

@@ -48,6 +48,33 @@ Pose2 read_pose(const TextFields& fields, std::size_t index, std::string_view pr
           fields.number(index + 2, p + "theta")};
 }
 
+// The head shared by ROBOTLASERn and RAWLASERn: laser_type start_angle fov resolution max_range
+// accuracy remission_mode n [ranges] m [remissions], then `trailing_fields` more.
+struct CarmenLaserHead {
+  LaserScan scan;
+  std::size_t after_remissions = 0;  // index of the first field after the remissions
+};
+
+CarmenLaserHead read_laser_head(const TextFields& fields, std::string type,
+                                std::size_t trailing_fields) {
+  fields.require_at_least(9, "header");
+  const std::size_t beams = read_count(fields, 8, "num_readings");
+  fields.require_at_least(10 + beams, "ranges and num_remissions");
+  const std::size_t remissions = read_count(fields, 9 + beams, "num_remissions");
+  require_beam_count(fields, beams, remissions + 10 + trailing_fields);
+  CarmenLaserHead head;
+  head.scan.sensor = std::move(type);
+  head.scan.angle_min_rad = fields.number(2, "start_angle");
+  head.scan.angle_increment_rad = fields.number(4, "angular_resolution");
+  head.scan.range_max_m = fields.number(5, "maximum_range");
+  head.scan.ranges_m = read_ranges(fields, 9, beams);
+  for (std::size_t i = 0; i < remissions; ++i) {
+    head.scan.intensities.push_back(static_cast<float>(fields.number(10 + beams + i, "remission")));
+  }
+  head.after_remissions = 10 + beams + remissions;
+  return head;
+}
+
 double param_number(const std::map<std::string, std::string>& parameters, const std::string& key,
                     double fallback) {
   const auto it = parameters.find(key);
@@ -80,8 +107,8 @@ FlaserGeometry flaser_geometry(std::size_t beams) {
   } else if (beams == 360 || beams == 361) {
     increment = kPi / 360.0;
   } else if (beams > 1) {
-    increment = (beams % 2 == 1) ? kPi / static_cast<double>(beams - 1)
-                                 : kPi / static_cast<double>(beams);
+    increment =
+        (beams % 2 == 1) ? kPi / static_cast<double>(beams - 1) : kPi / static_cast<double>(beams);
   }
   return {-kPi / 2.0, increment};
 }
@@ -120,44 +147,18 @@ std::optional<Measurement> CarmenReader::parse(const TextFields& fields) {
   if (type == "FLASER" || type == "RLASER") {
     result = parse_flaser(fields, type == "RLASER");
   } else if (type == "ROBOTLASER1" || type == "ROBOTLASER2") {
-    // ROBOTLASER1 laser_type start_angle fov resolution max_range accuracy remission_mode
-    //   n [ranges] m [remissions] laser_x laser_y laser_theta robot_x robot_y robot_theta
-    //   tv rv forward_safety_dist side_safety_dist turn_axis ipc_timestamp host logger_timestamp
-    fields.require_at_least(9, "header");
-    const std::size_t beams = read_count(fields, 8, "num_readings");
-    fields.require_at_least(10 + beams, "ranges and num_remissions");
-    const std::size_t remissions = read_count(fields, 9 + beams, "num_remissions");
-    require_beam_count(fields, beams, remissions + 24);
-    LaserScan scan;
-    scan.sensor = type;
-    scan.angle_min_rad = fields.number(2, "start_angle");
-    scan.angle_increment_rad = fields.number(4, "angular_resolution");
-    scan.range_max_m = fields.number(5, "maximum_range");
-    scan.ranges_m = read_ranges(fields, 9, beams);
-    for (std::size_t i = 0; i < remissions; ++i) {
-      scan.intensities.push_back(static_cast<float>(fields.number(10 + beams + i, "remission")));
-    }
-    const std::size_t poses = 10 + beams + remissions;
+    // ... laser_x laser_y laser_theta robot_x robot_y robot_theta tv rv forward_safety_dist
+    //   side_safety_dist turn_axis ipc_timestamp host logger_timestamp
+    auto [scan, poses] = read_laser_head(fields, type, 14);
     scan.laser_pose = read_pose(fields, poses, "laser_pose_");
     scan.odometry_pose = read_pose(fields, poses + 3, "robot_pose_");
     scan.laser_offset = Pose2::between(*scan.odometry_pose, *scan.laser_pose);
     scan.timestamp_s = fields.number(poses + 11, "ipc_timestamp");
     result = std::move(scan);
   } else if (type.starts_with("RAWLASER") && type.size() == 9) {
-    // RAWLASERn laser_type start_angle fov resolution max_range accuracy remission_mode
-    //   n [ranges] m [remissions] ipc_timestamp host logger_timestamp
-    fields.require_at_least(9, "header");
-    const std::size_t beams = read_count(fields, 8, "num_readings");
-    fields.require_at_least(10 + beams, "ranges and num_remissions");
-    const std::size_t remissions = read_count(fields, 9 + beams, "num_remissions");
-    require_beam_count(fields, beams, remissions + 13);
-    LaserScan scan;
-    scan.sensor = type;
-    scan.angle_min_rad = fields.number(2, "start_angle");
-    scan.angle_increment_rad = fields.number(4, "angular_resolution");
-    scan.range_max_m = fields.number(5, "maximum_range");
-    scan.ranges_m = read_ranges(fields, 9, beams);
-    scan.timestamp_s = fields.number(10 + beams + remissions, "ipc_timestamp");
+    // ... ipc_timestamp host logger_timestamp
+    auto [scan, tail] = read_laser_head(fields, type, 3);
+    scan.timestamp_s = fields.number(tail, "ipc_timestamp");
     result = std::move(scan);
   } else if (type == "ODOM") {
     // ODOM x y theta tv rv accel ipc_timestamp host logger_timestamp
@@ -170,8 +171,9 @@ std::optional<Measurement> CarmenReader::parse(const TextFields& fields) {
     result = odometry;
   } else if (type == "TRUEPOS") {
     // TRUEPOS true_x true_y true_theta odom_x odom_y odom_theta ipc_timestamp host logger_ts
-    fields.require_exactly(10, "true_x true_y true_theta odom_x odom_y odom_theta ipc_timestamp "
-                               "host logger_timestamp");
+    fields.require_exactly(10,
+                           "true_x true_y true_theta odom_x odom_y odom_theta ipc_timestamp "
+                           "host logger_timestamp");
     TruePose truth;
     truth.pose = read_pose(fields, 1, "true_");
     truth.odometry_pose = read_pose(fields, 4, "odom_");
@@ -179,8 +181,9 @@ std::optional<Measurement> CarmenReader::parse(const TextFields& fields) {
     result = truth;
   } else if (type == "IMU") {
     // IMU accX accY accZ q0 q1 q2 q3 magX magY magZ gyroX gyroY gyroZ ipc_timestamp host logger
-    fields.require_exactly(17, "acc[3] quaternion[4] mag[3] gyro[3] ipc_timestamp host "
-                               "logger_timestamp");
+    fields.require_exactly(17,
+                           "acc[3] quaternion[4] mag[3] gyro[3] ipc_timestamp host "
+                           "logger_timestamp");
     ImuSample imu;
     imu.linear_acceleration_mps2 = {fields.number(1, "accX"), fields.number(2, "accY"),
                                     fields.number(3, "accZ")};
@@ -199,9 +202,10 @@ std::optional<Measurement> CarmenReader::parse(const TextFields& fields) {
   } else if (type == "NMEAGGA") {
     // NMEAGGA gpsnr utc latitude lat_orient longitude long_orient gps_quality num_satellites
     //   hdop sea_level altitude geo_sea_level geo_sep data_age ipc_timestamp host logger_ts
-    fields.require_exactly(18, "gpsnr utc lat N/S lon E/W quality satellites hdop sea_level "
-                               "altitude geo_sea_level geo_sep data_age ipc_timestamp host "
-                               "logger_timestamp");
+    fields.require_exactly(18,
+                           "gpsnr utc lat N/S lon E/W quality satellites hdop sea_level "
+                           "altitude geo_sea_level geo_sep data_age ipc_timestamp host "
+                           "logger_timestamp");
     GpsFix fix;
     const auto north = fields.text(4, "lat_orient");
     const auto east = fields.text(6, "long_orient");
@@ -256,13 +260,14 @@ LaserScan CarmenReader::parse_flaser(const TextFields& fields, bool rear) const 
   const FlaserGeometry geometry = flaser_geometry(beams);
   scan.angle_min_rad = geometry.angle_min_rad;
   scan.angle_increment_rad = geometry.angle_increment_rad;
-  scan.range_max_m = param_number(parameters_, rear ? "robot_rear_laser_max" : "robot_front_laser_max",
-                                  options_.default_range_max_m);
+  scan.range_max_m =
+      param_number(parameters_, rear ? "robot_rear_laser_max" : "robot_front_laser_max",
+                   options_.default_range_max_m);
   scan.ranges_m = read_ranges(fields, 2, beams);
   scan.laser_pose = read_pose(fields, 2 + beams, "");
   scan.odometry_pose = read_pose(fields, 5 + beams, "odom_");
-  const double offset = param_number(
-      parameters_, rear ? "robot_rearlaser_offset" : "robot_frontlaser_offset", 0.0);
+  const double offset =
+      param_number(parameters_, rear ? "robot_rearlaser_offset" : "robot_frontlaser_offset", 0.0);
   scan.laser_offset = rear ? Pose2(-offset, 0.0, std::numbers::pi) : Pose2(offset, 0.0, 0.0);
   scan.timestamp_s = fields.number(8 + beams, "ipc_timestamp");
   return scan;

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "laserslam/common/error.h"
+#include "laserslam/io/yaml_file.h"
 
 namespace laserslam {
 namespace options_detail {
@@ -38,10 +39,14 @@ struct NameCollector {
 };
 
 template <typename T>
-concept Visitable = requires(T& t, NameCollector& v) { t.visit(v); };
+concept Visitable = requires(T& t, NameCollector& v) {
+  t.visit(v);
+};
 
 template <typename E>
-concept NamedEnum = std::is_enum_v<E> && requires(E e) { enum_names(e); };
+concept NamedEnum = std::is_enum_v<E> && requires(E e) {
+  enum_names(e);
+};
 
 template <typename T>
 struct IsNumberVector : std::false_type {};
@@ -89,13 +94,16 @@ void read_struct(const YAML::Node& node, Options& options, const std::string& pr
   }
   auto reader = [&](std::string_view name, auto& field) {
     const YAML::Node child = node[std::string(name)];
-    if (child) read_field(child, field, prefix.empty() ? std::string(name) : prefix + "." + std::string(name), origin);
+    if (child)
+      read_field(child, field,
+                 prefix.empty() ? std::string(name) : prefix + "." + std::string(name), origin);
   };
   options.visit(reader);
 }
 
 template <typename Field>
-void read_field(const YAML::Node& node, Field& field, const std::string& key, const Origin& origin) {
+void read_field(const YAML::Node& node, Field& field, const std::string& key,
+                const Origin& origin) {
   if constexpr (Visitable<Field>) {
     read_struct(node, field, key, origin);
   } else if constexpr (NamedEnum<Field>) {
@@ -198,15 +206,7 @@ void apply_options_yaml(const YAML::Node& node, Options& options, const std::str
 template <typename Options>
 void load_options_file(const std::filesystem::path& path, Options& options,
                        const std::string& section = "") {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path.string());
-  } catch (const YAML::BadFile&) {
-    throw InputError(path.string(), 0, "", "no such file");
-  } catch (const YAML::ParserException& error) {
-    throw InputError(path.string(), static_cast<std::size_t>(error.mark.line + 1), "YAML",
-                     error.msg);
-  }
+  YAML::Node root = load_yaml_file(path);
   if (root.IsNull()) return;
   if (!section.empty()) {
     root = root[section];

@@ -17,9 +17,8 @@ void write_tum(const std::filesystem::path& path, const Trajectory& trajectory) 
   std::array<char, 256> line{};
   for (const auto& stamped : trajectory) {
     const double half = 0.5 * stamped.pose.theta();
-    std::snprintf(line.data(), line.size(), "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n",
-                  stamped.timestamp_s, stamped.pose.x(), stamped.pose.y(), std::sin(half),
-                  std::cos(half));
+    std::snprintf(line.data(), line.size(), "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n", stamped.timestamp_s,
+                  stamped.pose.x(), stamped.pose.y(), std::sin(half), std::cos(half));
     file.stream() << line.data();
   }
   file.commit();
@@ -29,7 +28,7 @@ Trajectory read_tum(const std::filesystem::path& path) {
   LineReader reader(path.string());
   Trajectory trajectory;
   while (const auto line = reader.next_line()) {
-    const TextFields fields(*line, reader.path(), reader.line_number());
+    const TextFields fields(*line, reader.path(), reader.line_number(), "TUM");
     if (fields.size() == 0 || fields[0].front() == '#') continue;
     fields.require_exactly(8, "t x y z qx qy qz qw");
     StampedPose2 stamped;

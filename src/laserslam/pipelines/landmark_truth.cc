@@ -9,8 +9,8 @@
 
 namespace laserslam {
 
-std::vector<Landmark> world_landmarks(const World& world, double laser_height_m,
-                                      double max_pole_radius_m) {
+std::vector<Landmark> landmark_truth(const World& world, double laser_height_m,
+                                     double max_pole_radius_m) {
   std::vector<Landmark> landmarks;
   std::vector<const Prism*> seen;
   for (const Prism& prism : world.prisms) {

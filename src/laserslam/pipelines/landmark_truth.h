@@ -13,8 +13,8 @@ namespace laserslam {
 // The landmarks a level laser at `laser_height_m` can find in a simulated world: footprint
 // vertices turning by 30..150° (building corners, both convex and concave) of objects that
 // reach the laser's height, and the centres of cylinders up to `max_pole_radius_m`.
-std::vector<Landmark> world_landmarks(const World& world, double laser_height_m,
-                                      double max_pole_radius_m = 0.4);
+std::vector<Landmark> landmark_truth(const World& world, double laser_height_m,
+                                     double max_pole_radius_m = 0.4);
 
 struct LandmarkMapErrors {
   std::size_t mapped = 0;      // estimated landmarks

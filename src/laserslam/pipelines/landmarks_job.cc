@@ -6,6 +6,7 @@
 #include "laserslam/common/error.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/carmen_writer.h"
+#include "laserslam/io/number_format.h"
 
 namespace laserslam {
 

@@ -73,7 +73,7 @@ NavigationSite make_navigation_site(const ScenarioOptions& scenario,
   raster.resolution_m = options.mapper.grid.resolution_m;
   site.truth = rasterize_world(world, raster);
   site.prior = rasterize_world(without_prefix(world, options.unmapped_prefix), raster);
-  site.landmarks = world_landmarks(world, scenario.laser_mount.z_m);
+  site.landmarks = landmark_truth(world, scenario.laser_mount.z_m);
   site.footprint = grid_of(site.truth, footprint_only(scenario));
   PlanningGridOptions clearance = footprint_only(scenario);
   clearance.safety_margin_m = options.task_clearance_m;
