@@ -15,5 +15,8 @@ void add_headslam_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
 void add_localize_command(CLI::App& app);
+void add_fastslam_command(CLI::App& app);
+void add_landmarks_command(CLI::App& app);
+void add_navigate_command(CLI::App& app);
 
 }  // namespace laserslam::cli

@@ -34,6 +34,9 @@ int main(int argc, char** argv) {
   add_headslam_command(app);
   add_experiment_command(app);
   add_demo_command(app);
+  add_fastslam_command(app);
+  add_landmarks_command(app);
+  add_navigate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

@@ -189,8 +189,8 @@ TEST(WorldLandmarks, CornersAndCylindersInTheHeightBand) {
   ASSERT_EQ(landmarks.size(), 7U);  // the low bed is not seen at 0.45 m
   int convex = 0;
   for (const auto& l : landmarks) {
-    convex += l.kind == LandmarkKind::kConvexCorner ? 1 : 0;
-    if (l.kind == LandmarkKind::kConcaveCorner) {
+    convex += l.kind == WorldLandmarkKind::kConvexCorner ? 1 : 0;
+    if (l.kind == WorldLandmarkKind::kConcaveCorner) {
       EXPECT_TRUE(l.position.isApprox(Eigen::Vector2d(1, 1)));
       EXPECT_EQ(l.id, "l#3");
     }
@@ -198,7 +198,7 @@ TEST(WorldLandmarks, CornersAndCylindersInTheHeightBand) {
   EXPECT_EQ(convex, 5);
   EXPECT_EQ(landmarks.back().id, "pole");
   EXPECT_DOUBLE_EQ(landmarks.back().radius_m, 0.06);
-  EXPECT_EQ(landmark_kind_name(LandmarkKind::kConcaveCorner), "concave_corner");
+  EXPECT_EQ(landmark_kind_name(WorldLandmarkKind::kConcaveCorner), "concave_corner");
 }
 
 }  // namespace

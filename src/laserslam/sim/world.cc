@@ -174,25 +174,26 @@ std::vector<WorldLandmark> world_landmarks(const World& world, double min_height
       const Eigen::Vector2d& next = prism.footprint[(k + 1) % n];
       const double turn = orientation * cross(here - prev, next - here);
       if (std::abs(turn) < 1e-12) continue;  // a straight vertex is no corner
-      landmarks.push_back({prism.name + "#" + std::to_string(k),
-                           turn > 0.0 ? LandmarkKind::kConvexCorner : LandmarkKind::kConcaveCorner,
-                           here, 0.0});
+      landmarks.push_back(
+          {prism.name + "#" + std::to_string(k),
+           turn > 0.0 ? WorldLandmarkKind::kConvexCorner : WorldLandmarkKind::kConcaveCorner, here,
+           0.0});
     }
   }
   for (const Cylinder& c : world.cylinders) {
     if (in_band(c.base_m, c.top_m))
-      landmarks.push_back({c.name, LandmarkKind::kCylinder, c.center, c.radius_m});
+      landmarks.push_back({c.name, WorldLandmarkKind::kCylinder, c.center, c.radius_m});
   }
   return landmarks;
 }
 
-std::string landmark_kind_name(LandmarkKind kind) {
+std::string landmark_kind_name(WorldLandmarkKind kind) {
   switch (kind) {
-    case LandmarkKind::kCylinder:
+    case WorldLandmarkKind::kCylinder:
       return "cylinder";
-    case LandmarkKind::kConvexCorner:
+    case WorldLandmarkKind::kConvexCorner:
       return "convex_corner";
-    case LandmarkKind::kConcaveCorner:
+    case WorldLandmarkKind::kConcaveCorner:
       return "concave_corner";
   }
   return "?";
