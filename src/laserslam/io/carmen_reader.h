@@ -45,10 +45,10 @@ struct CarmenStatistics {
 };
 
 // Streams a CARMEN log (plain or .gz): FLASER, RLASER, ROBOTLASER1, RAWLASER1..4, ODOM,
-// TRUEPOS, IMU (CARMEN xsens layout), NMEAGGA, GIMBAL (laserslam's) and PARAM lines; comments (#) and unknown types
-// are skipped and counted. Time stamps are the ipc_timestamp field, the one CARMEN tools and the
-// SLAM benchmark relations use. A malformed line throws InputError (file:line: TYPE: problem)
-// unless skip_bad_lines is set.
+// TRUEPOS, IMU (CARMEN xsens layout), NMEAGGA, GIMBAL (laserslam's) and PARAM lines; comments (#)
+// and unknown types are skipped and counted. Time stamps are the ipc_timestamp field, the one
+// CARMEN tools and the SLAM benchmark relations use. A malformed line throws InputError (file:line:
+// TYPE: problem) unless skip_bad_lines is set.
 class CarmenReader : public MeasurementSource {
  public:
   explicit CarmenReader(std::string path, CarmenReaderOptions options = {});
@@ -56,6 +56,8 @@ class CarmenReader : public MeasurementSource {
   std::optional<Measurement> next() override;
   double fraction_consumed() const override { return lines_.fraction_consumed(); }
   std::string name() const override { return lines_.path(); }
+  // Line of the measurement next() returned last (1-based), for messages about it.
+  std::size_t line_number() const { return lines_.line_number(); }
 
   const CarmenStatistics& statistics() const { return statistics_; }
   const std::map<std::string, std::string>& parameters() const { return parameters_; }

@@ -1,0 +1,137 @@
+#include "laserslam/geometry/rectangle_fit.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace laserslam {
+namespace {
+
+// Side s of a rectangle: its outward normal and the offset of the line along it.
+struct SideLine {
+  Eigen::Vector2d normal;
+  double offset;
+};
+
+std::array<SideLine, 4> side_lines(const Eigen::Vector2d& center, const Eigen::Vector2d& u,
+                                   double half_a, double half_b) {
+  const Eigen::Vector2d v(-u.y(), u.x());
+  return {SideLine{u, u.dot(center) + half_a}, SideLine{v, v.dot(center) + half_b},
+          SideLine{-u, -u.dot(center) + half_a}, SideLine{-v, -v.dot(center) + half_b}};
+}
+
+}  // namespace
+
+RectangleFit fit_rectangle(const std::vector<Eigen::Vector2d>& points,
+                           const OrientedRectangle& initial, const RectangleFitOptions& options) {
+  RectangleFit fit;
+  fit.rectangle = initial;
+  if (points.empty()) return fit;
+  Eigen::Vector2d u = initial.length_axis();
+  Eigen::Vector2d center = initial.center_m;
+  double half_a = 0.5 * initial.length_m;
+  double half_b = 0.5 * initial.width_m;
+  double gate = options.initial_gate_m;
+  std::vector<int> side_of(points.size(), -1);
+  for (int iteration = 0; iteration < options.iterations; ++iteration) {
+    const auto lines = side_lines(center, u, half_a, half_b);
+    std::array<std::size_t, 4> counts{};
+    std::array<Eigen::Vector2d, 4> sums;
+    sums.fill(Eigen::Vector2d::Zero());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      side_of[i] = -1;
+      double best = gate;
+      for (int s = 0; s < 4; ++s) {
+        const double distance = std::abs(lines[s].normal.dot(points[i]) - lines[s].offset);
+        if (distance <= best) {
+          best = distance;
+          side_of[i] = s;
+        }
+      }
+      if (side_of[i] >= 0) {
+        ++counts[side_of[i]];
+        sums[side_of[i]] += points[i];
+      }
+    }
+    // Orientation from the shared-normal total least squares (see the header).
+    std::array<Eigen::Vector2d, 4> means;
+    for (int s = 0; s < 4; ++s) {
+      means[s] = counts[s] > 0 ? Eigen::Vector2d(sums[s] / static_cast<double>(counts[s]))
+                               : Eigen::Vector2d::Zero();
+    }
+    Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const int s = side_of[i];
+      if (s < 0) continue;
+      const Eigen::Vector2d d = points[i] - means[s];
+      scatter += (s % 2 == 0 ? 1.0 : -1.0) * d * d.transpose();
+    }
+    const bool enough_for_orientation =
+        counts[0] + counts[2] + counts[1] + counts[3] >= 2 * options.min_side_points;
+    if (enough_for_orientation) {
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(scatter);
+      Eigen::Vector2d normal = solver.eigenvectors().col(0);
+      if (normal.dot(u) < 0.0) normal = -normal;
+      u = normal.normalized();
+    }
+    const Eigen::Vector2d v(-u.y(), u.x());
+    // Offsets of the four sides along u (sides 0, 2) and v (sides 1, 3); a side without
+    // enough points goes to the outermost point on its side of the centre.
+    std::array<double, 4> offset{};
+    const std::array<Eigen::Vector2d, 4> axis = {u, v, u, v};
+    for (int s = 0; s < 4; ++s) {
+      if (counts[s] >= options.min_side_points) {
+        offset[s] = axis[s].dot(means[s]);
+        continue;
+      }
+      double extreme = s < 2 ? -std::numeric_limits<double>::infinity()
+                             : std::numeric_limits<double>::infinity();
+      for (const auto& point : points) {
+        const double value = axis[s].dot(point);
+        extreme = s < 2 ? std::max(extreme, value) : std::min(extreme, value);
+      }
+      offset[s] = extreme;
+    }
+    center = 0.5 * (offset[0] + offset[2]) * u + 0.5 * (offset[1] + offset[3]) * v;
+    half_a = 0.5 * std::max(0.0, offset[0] - offset[2]);
+    half_b = 0.5 * std::max(0.0, offset[1] - offset[3]);
+    // Residuals of the points used, for the next gate and the reported fit quality.
+    const auto fitted = side_lines(center, u, half_a, half_b);
+    double squares = 0.0;
+    std::size_t used = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const int s = side_of[i];
+      if (s < 0 || counts[s] < options.min_side_points) continue;
+      const double r = fitted[s].normal.dot(points[i]) - fitted[s].offset;
+      squares += r * r;
+      ++used;
+    }
+    fit.rms_residual_m = used > 0 ? std::sqrt(squares / static_cast<double>(used)) : 0.0;
+    fit.side_points = counts;
+    gate = std::max(options.min_gate_m, options.gate_sigmas * fit.rms_residual_m);
+  }
+  const std::array<std::size_t, 4> counts = fit.side_points;
+  fit.rectangle =
+      make_oriented_rectangle(center, 2.0 * half_a, 2.0 * half_b, std::atan2(u.y(), u.x()));
+  // make_oriented_rectangle may swap the axes (length >= width) and turn the rectangle by a half
+  // turn: give each fitted side's count to the output side with the same outward normal.
+  const Eigen::Vector2d v(-u.y(), u.x());
+  const std::array<Eigen::Vector2d, 4> normals = {u, v, -u, -v};
+  const std::array<Eigen::Vector2d, 4> output = {
+      fit.rectangle.length_axis(), fit.rectangle.width_axis(), -fit.rectangle.length_axis(),
+      -fit.rectangle.width_axis()};
+  for (int s = 0; s < 4; ++s) {
+    int best = 0;
+    for (int k = 1; k < 4; ++k) {
+      if (normals[s].dot(output[k]) > normals[s].dot(output[best])) best = k;
+    }
+    fit.side_points[best] = counts[s];
+  }
+  const auto& c = fit.side_points;
+  fit.length_fitted = c[0] >= options.min_side_points && c[2] >= options.min_side_points;
+  fit.width_fitted = c[1] >= options.min_side_points && c[3] >= options.min_side_points;
+  return fit;
+}
+
+}  // namespace laserslam

@@ -1,0 +1,195 @@
+#include "laserslam/perception/gps_imu_trajectory.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "laserslam/common/validate.h"
+
+namespace laserslam {
+namespace {
+
+std::string seconds(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", value);
+  return text;
+}
+
+GeodeticPosition choose_origin(const std::vector<GpsFix>& fixes, int min_quality,
+                               const std::optional<GeodeticPosition>& origin) {
+  if (origin) return *origin;
+  for (const auto& fix : fixes) {
+    if (fix.fix_quality >= min_quality) {
+      return {fix.latitude_deg, fix.longitude_deg, fix.altitude_m};
+    }
+  }
+  return {};  // no valid fix: every pose query will say so
+}
+
+// The two samples around t in a time-sorted vector: index of the last sample at or before t.
+template <typename Sample>
+std::ptrdiff_t last_at_or_before(const std::vector<Sample>& samples, double t) {
+  const auto after =
+      std::upper_bound(samples.begin(), samples.end(), t,
+                       [](double time, const Sample& s) { return time < s.timestamp_s; });
+  return (after - samples.begin()) - 1;
+}
+
+// Bracketing samples of t, or the end sample within `extrapolation`; nullopt with a reason.
+template <typename Sample>
+std::optional<std::pair<std::size_t, std::size_t>> bracket(
+    const std::vector<Sample>& samples, double t, double max_gap, double extrapolation,
+    const std::string& what, const std::string& plural, const std::string& gap_option,
+    std::string& problem) {
+  if (samples.empty()) {
+    problem = "no " + what + " at all";
+    return std::nullopt;
+  }
+  const std::ptrdiff_t before = last_at_or_before(samples, t);
+  if (before < 0) {
+    if (samples.front().timestamp_s - t <= extrapolation)
+      return std::pair<std::size_t, std::size_t>{0, 0};
+    problem = "before the first " + what + " (t=" + seconds(samples.front().timestamp_s) + ")";
+    return std::nullopt;
+  }
+  const auto b = static_cast<std::size_t>(before);
+  if (b + 1 >= samples.size()) {
+    if (t - samples.back().timestamp_s <= extrapolation) return std::pair{b, b};
+    problem = "after the last " + what + " (t=" + seconds(samples.back().timestamp_s) + ")";
+    return std::nullopt;
+  }
+  if (samples[b].timestamp_s == t) return std::pair{b, b};
+  const double gap = samples[b + 1].timestamp_s - samples[b].timestamp_s;
+  if (gap > max_gap) {
+    problem = "in a gap of the " + plural + " from t=" + seconds(samples[b].timestamp_s) +
+              " to t=" + seconds(samples[b + 1].timestamp_s) + " (" + seconds(gap) + " s > " +
+              gap_option + " " + seconds(max_gap) + " s)";
+    return std::nullopt;
+  }
+  return std::pair{b, b + 1};
+}
+
+}  // namespace
+
+void GpsImuPoseOptions::validate() const {
+  require_positive(max_gps_gap_s, "max_gps_gap_s");
+  require_positive(max_imu_gap_s, "max_imu_gap_s");
+  require_non_negative(max_extrapolation_s, "max_extrapolation_s");
+  require_in_range(min_fix_quality, 0, 9, "min_fix_quality");
+  require(std::isfinite(imu_yaw_offset_rad), "imu_yaw_offset_rad", "must be finite");
+  require(gps_antenna_m.size() == 3, "gps_antenna_m", "expected 3 numbers [x, y, z]");
+  for (const double value : gps_antenna_m) {
+    require(std::isfinite(value), "gps_antenna_m", "must be finite");
+  }
+}
+
+GpsImuTrajectory::GpsImuTrajectory(std::vector<GpsFix> fixes, std::vector<ImuSample> imu,
+                                   const GpsImuPoseOptions& options,
+                                   std::optional<GeodeticPosition> origin)
+    : options_((options.validate(), options)),
+      plane_(choose_origin(fixes, options.min_fix_quality, origin)) {
+  const auto by_time = [](const auto& a, const auto& b) { return a.timestamp_s < b.timestamp_s; };
+  std::stable_sort(fixes.begin(), fixes.end(), by_time);
+  std::stable_sort(imu.begin(), imu.end(), by_time);
+  for (const auto& fix : fixes) {
+    if (fix.fix_quality < options_.min_fix_quality) continue;
+    fixes_.push_back(
+        {fix.timestamp_s, plane_.to_enu({fix.latitude_deg, fix.longitude_deg, fix.altitude_m})});
+  }
+  const Eigen::Quaterniond yaw_offset(
+      Eigen::AngleAxisd(options_.imu_yaw_offset_rad, Eigen::Vector3d::UnitZ()));
+  for (const auto& sample : imu) {
+    if (!sample.orientation) continue;
+    orientations_.push_back({sample.timestamp_s, (yaw_offset * *sample.orientation).normalized()});
+  }
+}
+
+std::optional<Eigen::Vector3d> GpsImuTrajectory::antenna_at(double t, std::string& problem) const {
+  const auto around = bracket(fixes_, t, options_.max_gps_gap_s, options_.max_extrapolation_s,
+                              "GPS fix", "GPS fixes", "max_gps_gap_s", problem);
+  if (!around) return std::nullopt;
+  const auto& a = fixes_[around->first];
+  const auto& b = fixes_[around->second];
+  if (around->first == around->second) return a.enu_m;
+  const double s = (t - a.timestamp_s) / (b.timestamp_s - a.timestamp_s);
+  return a.enu_m + s * (b.enu_m - a.enu_m);
+}
+
+std::optional<Eigen::Quaterniond> GpsImuTrajectory::orientation_at(double t,
+                                                                   std::string& problem) const {
+  const auto around =
+      bracket(orientations_, t, options_.max_imu_gap_s, options_.max_extrapolation_s,
+              "IMU orientation", "IMU orientations", "max_imu_gap_s", problem);
+  if (!around) return std::nullopt;
+  const auto& a = orientations_[around->first];
+  const auto& b = orientations_[around->second];
+  if (around->first == around->second) return a.map_from_imu;
+  const double s = (t - a.timestamp_s) / (b.timestamp_s - a.timestamp_s);
+  return a.map_from_imu.slerp(s, b.map_from_imu);
+}
+
+Eigen::Isometry3d GpsImuTrajectory::body_from(const Eigen::Vector3d& antenna_enu,
+                                              const Eigen::Quaterniond& orientation) const {
+  Eigen::Isometry3d map_from_body = Eigen::Isometry3d::Identity();
+  map_from_body.linear() = orientation.toRotationMatrix();
+  const Eigen::Vector3d antenna(options_.gps_antenna_m[0], options_.gps_antenna_m[1],
+                                options_.gps_antenna_m[2]);
+  Eigen::Vector3d position = antenna_enu - map_from_body.linear() * antenna;
+  if (!options_.use_gps_altitude) position.z() = 0.0;
+  map_from_body.translation() = position;
+  return map_from_body;
+}
+
+BodyPoseQuery GpsImuTrajectory::body_pose_at(double timestamp_s) const {
+  BodyPoseQuery query;
+  const auto antenna = antenna_at(timestamp_s, query.problem);
+  if (!antenna) return query;
+  const auto orientation = orientation_at(timestamp_s, query.problem);
+  if (!orientation) return query;
+  query.map_from_body = body_from(*antenna, *orientation);
+  return query;
+}
+
+BodyPoseQuery GpsImuTrajectory::mean_body_pose(double t0_s, double t1_s) const {
+  BodyPoseQuery query;
+  const double middle = 0.5 * (t0_s + t1_s);
+  // Both ends of the window must have a pose: a gap inside it is as bad as one at a scan.
+  for (const double t : {t0_s, t1_s}) {
+    BodyPoseQuery end = body_pose_at(t);
+    if (!end.map_from_body) return end;
+  }
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  std::size_t fixes = 0;
+  for (const auto& fix : fixes_) {
+    if (fix.timestamp_s < t0_s || fix.timestamp_s > t1_s) continue;
+    sum += fix.enu_m;
+    ++fixes;
+  }
+  std::optional<Eigen::Vector3d> antenna;
+  if (fixes > 0) {
+    antenna = Eigen::Vector3d(sum / static_cast<double>(fixes));
+  } else {
+    antenna = antenna_at(middle, query.problem);
+  }
+  // Mean rotation of nearby unit quaternions: their sign-aligned sum, normalised (the chordal
+  // L2 mean, exact to second order for small spreads).
+  Eigen::Vector4d q_sum = Eigen::Vector4d::Zero();
+  std::optional<Eigen::Quaterniond> reference;
+  for (const auto& sample : orientations_) {
+    if (sample.timestamp_s < t0_s || sample.timestamp_s > t1_s) continue;
+    if (!reference) reference = sample.map_from_imu;
+    const Eigen::Vector4d q = sample.map_from_imu.coeffs();
+    q_sum += (q.dot(reference->coeffs()) < 0.0 ? -1.0 : 1.0) * q;
+  }
+  std::optional<Eigen::Quaterniond> orientation;
+  if (reference) {
+    orientation = Eigen::Quaterniond(q_sum.normalized());
+  } else {
+    orientation = orientation_at(middle, query.problem);
+  }
+  if (!antenna || !orientation) return query;
+  query.map_from_body = body_from(*antenna, *orientation);
+  return query;
+}
+
+}  // namespace laserslam

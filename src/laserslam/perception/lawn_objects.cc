@@ -1,0 +1,193 @@
+#include "laserslam/perception/lawn_objects.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+#include "laserslam/common/validate.h"
+
+namespace laserslam {
+namespace {
+
+// The grid's observed box as a dense raster of layers.
+struct LayerRaster {
+  Cell min;
+  int width = 0;
+  int height = 0;
+  std::vector<LawnLayer> layers;
+  std::size_t index(int x, int y) const {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+           static_cast<std::size_t>(x);
+  }
+};
+
+LayerRaster rasterise(const LayeredGrid& grid) {
+  LayerRaster raster;
+  const auto bounds = grid.bounds();
+  if (!bounds) return raster;
+  raster.min = bounds->first;
+  raster.width = bounds->second.x - bounds->first.x + 1;
+  raster.height = bounds->second.y - bounds->first.y + 1;
+  raster.layers.resize(static_cast<std::size_t>(raster.width) *
+                       static_cast<std::size_t>(raster.height));
+  for (int y = 0; y < raster.height; ++y) {
+    for (int x = 0; x < raster.width; ++x) {
+      raster.layers[raster.index(x, y)] = grid.layer({raster.min.x + x, raster.min.y + y});
+    }
+  }
+  return raster;
+}
+
+// Labels (1..n) of the components of the layer's cells dilated by `radius` cells; 0 elsewhere.
+std::vector<int> label_regions(const LayerRaster& raster, LawnLayer layer, int radius, int& count) {
+  const std::size_t size = raster.layers.size();
+  std::vector<char> dilated(size, 0);
+  for (int y = 0; y < raster.height; ++y) {
+    for (int x = 0; x < raster.width; ++x) {
+      if (raster.layers[raster.index(x, y)] != layer) continue;
+      for (int dy = -radius; dy <= radius; ++dy) {
+        for (int dx = -radius; dx <= radius; ++dx) {
+          const int nx = x + dx;
+          const int ny = y + dy;
+          if (nx >= 0 && ny >= 0 && nx < raster.width && ny < raster.height) {
+            dilated[raster.index(nx, ny)] = 1;
+          }
+        }
+      }
+    }
+  }
+  std::vector<int> labels(size, 0);
+  count = 0;
+  std::deque<std::pair<int, int>> queue;
+  for (int y = 0; y < raster.height; ++y) {
+    for (int x = 0; x < raster.width; ++x) {
+      if (dilated[raster.index(x, y)] == 0 || labels[raster.index(x, y)] != 0) continue;
+      ++count;
+      labels[raster.index(x, y)] = count;
+      queue.emplace_back(x, y);
+      while (!queue.empty()) {
+        const auto [cx, cy] = queue.front();
+        queue.pop_front();
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int nx = cx + dx;
+            const int ny = cy + dy;
+            if (nx < 0 || ny < 0 || nx >= raster.width || ny >= raster.height) continue;
+            const std::size_t n = raster.index(nx, ny);
+            if (dilated[n] == 0 || labels[n] != 0) continue;
+            labels[n] = count;
+            queue.emplace_back(nx, ny);
+          }
+        }
+      }
+    }
+  }
+  return labels;
+}
+
+double percentile(std::vector<double> values, double fraction) {
+  if (values.empty()) return 0.0;
+  const auto k =
+      static_cast<std::size_t>(std::clamp(fraction * static_cast<double>(values.size() - 1), 0.0,
+                                          static_cast<double>(values.size() - 1)));
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+  return values[k];
+}
+
+struct Gathered {
+  std::vector<Eigen::Vector2d> points;
+  std::vector<double> heights;
+  std::size_t cells = 0;
+  double last_seen_s = 0.0;
+};
+
+LawnObject make_object(const Gathered& gathered, LawnLayer layer,
+                       const ObjectExtractionOptions& options) {
+  LawnObject object;
+  object.layer = layer;
+  object.cells = gathered.cells;
+  object.points = gathered.points.size();
+  object.last_seen_s = gathered.last_seen_s;
+  object.height_m = percentile(gathered.heights, 0.95);
+  object.outline = convex_hull(gathered.points);
+  object.min_area_rectangle = min_area_rectangle(object.outline);
+  // Face points trace the outline; points on the top face lie inside it and would pull the
+  // fitted sides inwards. An object seen at one height only (a level scan) is all outline.
+  const double low = percentile(gathered.heights, 0.05);
+  std::vector<Eigen::Vector2d> outline_points;
+  if (object.height_m - low < 2.0 * options.top_margin_m) {
+    outline_points = gathered.points;
+  } else {
+    for (std::size_t i = 0; i < gathered.points.size(); ++i) {
+      if (gathered.heights[i] <= object.height_m - options.top_margin_m) {
+        outline_points.push_back(gathered.points[i]);
+      }
+    }
+  }
+  object.outline_points = outline_points.size();
+  object.fitted = fit_rectangle(outline_points, object.min_area_rectangle, options.fit);
+  return object;
+}
+
+}  // namespace
+
+void ObjectExtractionOptions::validate() const {
+  require_in_range(link_distance_m, 0.0, 10.0, "link_distance_m");
+  require_non_negative(top_margin_m, "top_margin_m");
+  require_positive(fit.initial_gate_m, "fit_initial_gate_m");
+  require_positive(fit.min_gate_m, "fit_min_gate_m");
+  require_positive(fit.min_side_points, "fit_min_side_points");
+}
+
+std::vector<LawnObject> extract_objects(const LayeredGrid& grid,
+                                        const ObjectExtractionOptions& options) {
+  options.validate();
+  const LayerRaster raster = rasterise(grid);
+  std::vector<LawnObject> objects;
+  if (raster.layers.empty()) return objects;
+  const int radius =
+      static_cast<int>(std::ceil(0.5 * options.link_distance_m / grid.resolution_m() - 1e-9));
+  for (const LawnLayer layer : {LawnLayer::kObstacle, LawnLayer::kLowObject}) {
+    int count = 0;
+    const std::vector<int> labels = label_regions(raster, layer, radius, count);
+    std::vector<Gathered> gathered(static_cast<std::size_t>(count));
+    for (int y = 0; y < raster.height; ++y) {
+      for (int x = 0; x < raster.width; ++x) {
+        const std::size_t i = raster.index(x, y);
+        if (labels[i] > 0 && raster.layers[i] == layer)
+          ++gathered[static_cast<std::size_t>(labels[i] - 1)].cells;
+      }
+    }
+    const HeightClass wanted =
+        layer == LawnLayer::kObstacle ? HeightClass::kObstacle : HeightClass::kLowObject;
+    for (const auto& point : grid.points()) {
+      if (point.height_class != wanted || !grid.is_current(point)) continue;
+      const Cell cell = point.cell;
+      const int x = cell.x - raster.min.x;
+      const int y = cell.y - raster.min.y;
+      if (x < 0 || y < 0 || x >= raster.width || y >= raster.height) continue;
+      const std::size_t i = raster.index(x, y);
+      // A low point in an obstacle cell is the foot of a tall obstacle, not a low object.
+      if (labels[i] == 0 ||
+          (layer == LawnLayer::kLowObject && raster.layers[i] == LawnLayer::kObstacle)) {
+        continue;
+      }
+      Gathered& g = gathered[static_cast<std::size_t>(labels[i] - 1)];
+      g.points.emplace_back(point.point_m.x(), point.point_m.y());
+      g.heights.push_back(point.height_m);
+      g.last_seen_s = std::max(g.last_seen_s, static_cast<double>(point.timestamp_s));
+    }
+    std::vector<LawnObject> found;
+    for (const auto& g : gathered) {
+      if (g.points.size() < options.min_points || g.cells == 0) continue;
+      found.push_back(make_object(g, layer, options));
+    }
+    std::stable_sort(found.begin(), found.end(),
+                     [](const LawnObject& a, const LawnObject& b) { return a.points > b.points; });
+    objects.insert(objects.end(), found.begin(), found.end());
+  }
+  for (std::size_t i = 0; i < objects.size(); ++i) objects[i].id = static_cast<int>(i) + 1;
+  return objects;
+}
+
+}  // namespace laserslam

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "laserslam/geometry/convex_hull.h"
+#include "laserslam/geometry/oriented_rectangle.h"
+#include "laserslam/geometry/rectangle_fit.h"
+#include "laserslam/perception/layered_grid.h"
+
+namespace laserslam {
+
+struct ObjectExtractionOptions {
+  // Cells of one layer closer than this belong to one object: tilted scans cross a low object
+  // along a few curves, so its cells come in strips with unseen cells between them.
+  double link_distance_m = 0.3;
+  std::size_t min_points = 20;  // smaller regions are noise, not objects
+  // Points within this of an object's top (its 95th height percentile) lie on its top face,
+  // inside the outline; the others lie on its vertical faces and trace the outline.
+  double top_margin_m = 0.03;
+  RectangleFitOptions fit;
+
+  template <typename Visitor>
+  void visit(Visitor& v) {
+    v("link_distance_m", link_distance_m);
+    v("min_points", min_points);
+    v("top_margin_m", top_margin_m);
+    v("fit_initial_gate_m", fit.initial_gate_m);
+    v("fit_min_gate_m", fit.min_gate_m);
+    v("fit_min_side_points", fit.min_side_points);
+  }
+  void validate() const;
+};
+
+// One object of the lawn map: a connected region of the obstacle or low-object layer.
+struct LawnObject {
+  int id = 0;
+  LawnLayer layer = LawnLayer::kObstacle;
+  std::size_t cells = 0;           // cells of its layer
+  std::size_t points = 0;          // laser points on it (current pass only)
+  std::size_t outline_points = 0;  // of them, on its vertical faces
+  double height_m = 0.0;           // its top above the ground
+  double last_seen_s = 0.0;
+  Polygon2 outline;                      // convex hull of its points on the horizontal plane
+  OrientedRectangle min_area_rectangle;  // of the outline (rotating calipers)
+  RectangleFit fitted;  // least-squares rectangle on the face points: its dimensions
+};
+
+// Objects of the obstacle and low-object layers, largest first within each layer.
+std::vector<LawnObject> extract_objects(const LayeredGrid& grid,
+                                        const ObjectExtractionOptions& options);
+
+}  // namespace laserslam

@@ -1,0 +1,108 @@
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "laserslam/grid/cell.h"
+#include "laserslam/perception/scan_projection.h"
+
+namespace laserslam {
+
+// What the lawn map says about a cell of the ground.
+enum class LawnLayer : std::uint8_t { kUnknown, kFree, kLowObject, kObstacle };
+const char* lawn_layer_name(LawnLayer layer);
+
+struct LayeredGridOptions {
+  double resolution_m = 0.05;
+  // Scans that must end a beam in a cell at obstacle (low-object) height for it to be one.
+  int min_obstacle_hits = 2;
+  int min_low_object_hits = 1;
+  // Share of the cell's observations that must say "obstacle": obstacle hits against rays that
+  // crossed the cell or hit the ground in it.
+  double obstacle_ratio = 0.5;
+  // Share of the cell's surface hits that must be on a low object (against ground hits).
+  double low_object_ratio = 0.5;
+
+  template <typename Visitor>
+  void visit(Visitor& v) {
+    v("resolution_m", resolution_m);
+    v("min_obstacle_hits", min_obstacle_hits);
+    v("min_low_object_hits", min_low_object_hits);
+    v("obstacle_ratio", obstacle_ratio);
+    v("low_object_ratio", low_object_ratio);
+  }
+  void validate() const;
+};
+
+// Evidence held for one cell. Two parts, each stamped with the pass that produced it:
+//  - tall obstacles: scans that ended an obstacle-height beam here, and scans whose rays
+//    crossed the cell (or saw the ground in it) instead;
+//  - surface: scans that saw a low object here, and scans that saw the ground here.
+// A level ray crossing a cell says nothing about low objects, so it refreshes only the first.
+struct LayeredCell {
+  std::uint16_t obstacle_hits = 0;
+  std::uint16_t crossings = 0;
+  std::uint16_t low_hits = 0;
+  std::uint16_t ground_hits = 0;
+  std::int32_t obstacle_pass = -1;  // -1: never observed
+  std::int32_t surface_pass = -1;
+  float last_seen_s = 0.0F;  // time of the latest observation of either part
+  // Per-scan bookkeeping, so that one scan counts at most once per cell and kind.
+  std::uint32_t scan_serial = 0;
+  std::uint8_t scan_flags = 0;
+};
+
+// The layered lawn map: obstacle, low object, free/mowable, unknown. Repeated passes: evidence
+// carries the index of the pass that produced it, and the first observation of a cell's part
+// in a later pass discards that part's older evidence (per-cell "last pass wins"), so a flower
+// bed that was moved shows at its new place only, wherever the new pass saw the old place.
+// Observations from an older pass than the cell's are ignored. Cells live in 32x32 tiles
+// allocated on first touch, so the map grows with the field.
+class LayeredGrid {
+ public:
+  struct StoredPoint {
+    Eigen::Vector3f point_m;
+    Cell cell;  // of the exact (double) point, which the float copy may miss at a border
+    float height_m;
+    float timestamp_s;
+    std::int32_t pass;
+    HeightClass height_class;
+  };
+
+  explicit LayeredGrid(LayeredGridOptions options = {});
+
+  void insert(const ProjectedScan& scan, int pass);
+
+  double resolution_m() const { return options_.resolution_m; }
+  Cell cell_of(const Eigen::Vector2d& point_m) const {
+    return laserslam::cell_of(point_m, options_.resolution_m);
+  }
+  const LayeredCell* find(const Cell& cell) const;
+  LawnLayer layer(const Cell& cell) const;
+  std::optional<std::pair<Cell, Cell>> bounds() const;  // of the observed cells
+  std::size_t scans_inserted() const { return serial_; }
+
+  // Every hit inserted; is_current() tells whether its cell still holds its pass's evidence.
+  const std::vector<StoredPoint>& points() const { return points_; }
+  bool is_current(const StoredPoint& point) const;
+
+ private:
+  static constexpr int kTileBits = 5;
+  static constexpr int kTileSize = 1 << kTileBits;
+  using Tile = std::array<LayeredCell, kTileSize * kTileSize>;
+  static std::uint64_t tile_key(int tile_x, int tile_y);
+  LayeredCell& touch(const Cell& cell);
+
+  LayeredGridOptions options_;
+  std::unordered_map<std::uint64_t, std::unique_ptr<Tile>> tiles_;
+  std::optional<std::pair<Cell, Cell>> bounds_;
+  std::vector<StoredPoint> points_;
+  std::uint32_t serial_ = 0;
+};
+
+}  // namespace laserslam

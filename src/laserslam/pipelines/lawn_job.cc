@@ -1,0 +1,313 @@
+#include "laserslam/pipelines/lawn_job.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "laserslam/common/error.h"
+#include "laserslam/common/validate.h"
+#include "laserslam/geometry/angle.h"
+#include "laserslam/io/image_file.h"
+#include "laserslam/io/tum_file.h"
+#include "laserslam/perception/lawn_map_output.h"
+
+namespace laserslam {
+namespace {
+
+std::string fixed(double value, int digits = 3) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*f", digits, value);
+  return text;
+}
+
+[[noreturn]] void fail_scan(const LawnScan& s, const std::string& message) {
+  throw InputError(s.file, s.line, s.scan.sensor,
+                   "scan at t=" + fixed(s.scan.timestamp_s) + " " + message);
+}
+
+bool is_level(const LawnScan& scan, const StationOptions& options) {
+  return std::abs(*scan.tilt_rad) <= options.level_tilt_rad;
+}
+
+// Gimbal angle present and within the rig's range for every scan.
+void check_tilts(const LawnInput& input, const LaserRigOptions& rig) {
+  for (const auto& scan : input.scans) {
+    if (!scan.tilt_rad) fail_scan(scan, "has no gimbal angle (no GIMBAL line before it)");
+    const double tilt = *scan.tilt_rad;
+    if (tilt < rig.min_tilt_rad || tilt > rig.max_tilt_rad) {
+      fail_scan(scan, "has gimbal tilt " + fixed(tilt, 4) + " rad (" + fixed(rad_to_deg(tilt), 1) +
+                          "°) outside [rig.min_tilt_rad, rig.max_tilt_rad] = [" +
+                          fixed(rig.min_tilt_rad, 4) + ", " + fixed(rig.max_tilt_rad, 4) + "] rad");
+    }
+  }
+}
+
+std::vector<LawnStation> group_stations(const LawnInput& input, const StationOptions& options) {
+  std::vector<LawnStation> stations;
+  int pass = 0;
+  for (std::size_t i = 0; i < input.scans.size(); ++i) {
+    const LawnScan& scan = input.scans[i];
+    bool start = i == 0;
+    if (i > 0) {
+      const LawnScan& previous = input.scans[i - 1];
+      const double gap = scan.scan.timestamp_s - previous.scan.timestamp_s;
+      if (gap > options.new_pass_gap_s) ++pass;
+      start =
+          gap > options.max_scan_gap_s || (is_level(scan, options) && !is_level(previous, options));
+    }
+    if (start) {
+      LawnStation station;
+      station.first_scan = i;
+      station.pass = pass;
+      stations.push_back(station);
+    }
+    stations.back().end_scan = i + 1;
+  }
+  return stations;
+}
+
+Eigen::Isometry3d planar_correction(const Pose2& correction, const Eigen::Vector2d& about) {
+  // p' = R (p - c) + c + d on the plane; heights unchanged.
+  Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
+  transform.linear() =
+      Eigen::AngleAxisd(correction.theta(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector2d shift = about + correction.translation() - correction.rotation() * about;
+  transform.translation() = Eigen::Vector3d(shift.x(), shift.y(), 0.0);
+  return transform;
+}
+
+Pose2 planar_pose(const Eigen::Isometry3d& transform) {
+  const Eigen::Vector3d x_axis = transform.linear().col(0);
+  return {transform.translation().x(), transform.translation().y(),
+          std::atan2(x_axis.y(), x_axis.x())};
+}
+
+struct Context {
+  const LawnInput& input;
+  const LawnJobOptions& options;
+  std::vector<Eigen::Isometry3d> scan_poses;  // map ← body per scan
+
+  ProjectedScan project(std::size_t i) const {
+    const LawnScan& scan = input.scans[i];
+    const double tilt = *scan.tilt_rad;
+    const Eigen::Isometry3d laser = map_from_laser(scan_poses[i], options.rig, tilt);
+    return project_scan(scan.scan, tilt, laser, scan_poses[i].translation().z(),
+                        options.projection);
+  }
+
+  // The station's level-scan hits at obstacle height, on the plane.
+  std::vector<Eigen::Vector2d> level_points(const LawnStation& station) const {
+    std::vector<Eigen::Vector2d> points;
+    for (std::size_t i = station.first_scan; i < station.end_scan; ++i) {
+      if (!is_level(input.scans[i], options.stations)) continue;
+      for (const auto& p : project(i).points) {
+        if (p.height_class == HeightClass::kObstacle) points.push_back(p.point_m.head<2>());
+      }
+    }
+    return points;
+  }
+};
+
+void refine_stations(Context& context, std::vector<LawnStation>& stations) {
+  const SimpleScanMatcher matcher(context.options.matcher);
+  std::vector<std::vector<Eigen::Vector2d>> points(stations.size());
+  for (std::size_t s = 0; s < stations.size(); ++s) points[s] = context.level_points(stations[s]);
+  for (int round = 0; round < context.options.refine_rounds; ++round) {
+    for (std::size_t s = 0; s < stations.size(); ++s) {
+      if (points[s].empty()) continue;
+      // First round: each station against the ones before it; later rounds: against all others.
+      const Eigen::Vector2d about = stations[s].map_from_body.translation().head<2>();
+      std::vector<Eigen::Vector2d> reference;
+      for (std::size_t k = 0; k < stations.size(); ++k) {
+        if (k == s || (round == 0 && k > s)) continue;
+        for (const auto& p : points[k]) reference.push_back(p - about);
+      }
+      if (reference.empty()) continue;
+      std::vector<Eigen::Vector2d> local;
+      local.reserve(points[s].size());
+      for (const auto& p : points[s]) local.push_back(p - about);
+      const ScanMatch match = matcher.match(reference, local);
+      if (!match.accepted) continue;
+      const Eigen::Isometry3d correction = planar_correction(match.correction, about);
+      for (std::size_t i = stations[s].first_scan; i < stations[s].end_scan; ++i) {
+        context.scan_poses[i] = correction * context.scan_poses[i];
+      }
+      stations[s].map_from_body = correction * stations[s].map_from_body;
+      stations[s].refined = true;
+      for (auto& p : points[s]) p = (correction * Eigen::Vector3d(p.x(), p.y(), 0.0)).head<2>();
+    }
+  }
+}
+
+RangeData level_range_data(const ProjectedScan& scan) {
+  RangeData data;
+  data.origin = scan.origin_m.head<2>();
+  for (const auto& p : scan.points) {
+    // A level beam that reaches the ground (platform pitched) is free space, not an obstacle.
+    if (p.height_class == HeightClass::kGround) {
+      data.misses.push_back(p.point_m.head<2>());
+    } else {
+      data.hits.push_back(p.point_m.head<2>());
+    }
+  }
+  for (const auto& end : scan.free_ends_m) data.misses.push_back(end.head<2>());
+  return data;
+}
+
+}  // namespace
+
+LawnJobOptions::LawnJobOptions() {
+  level_map.range_data.max_usable_range_m = 8.0;
+  level_map.range_data.no_return_clear_distance_m = 5.0;
+}
+
+void StationOptions::validate() const {
+  require_in_range(level_tilt_rad, 0.0, 0.5, "level_tilt_rad");
+  require_positive(max_scan_gap_s, "max_scan_gap_s");
+  require_positive(new_pass_gap_s, "new_pass_gap_s");
+}
+
+void LawnJobOptions::validate() const {
+  validate_nested(rig, "rig");
+  validate_nested(poses, "poses");
+  validate_nested(stations, "stations");
+  require_in_range(refine_rounds, 1, 20, "refine_rounds");
+  validate_nested(matcher, "matcher");
+  validate_nested(projection, "projection");
+  validate_nested(layers, "layers");
+  validate_nested(objects, "objects");
+  validate_nested(level_map, "level_map");
+  validate_nested(map_export, "map_export");
+}
+
+LawnJobResult run_lawn_job(const LawnInput& input, const LawnJobOptions& options,
+                           const ProgressCallback& progress) {
+  options.validate();
+  const auto start = std::chrono::steady_clock::now();
+  if (input.scans.empty()) throw InputError(input.scans_name, 0, "", "log holds no laser scans");
+  check_tilts(input, options.rig);
+  const GpsImuTrajectory poses(input.fixes, input.imu, options.poses);
+  Context context{input, options, {}};
+  context.scan_poses.resize(input.scans.size());
+  for (std::size_t i = 0; i < input.scans.size(); ++i) {
+    const BodyPoseQuery query = poses.body_pose_at(input.scans[i].scan.timestamp_s);
+    if (!query.map_from_body) fail_scan(input.scans[i], "has no pose: " + query.problem);
+    context.scan_poses[i] = *query.map_from_body;
+  }
+  LawnJobResult result{LayeredGrid(options.layers),
+                       KnownPoseMapper(options.level_map),
+                       {},
+                       {},
+                       {},
+                       poses.plane().origin(),
+                       {}};
+  result.stations = group_stations(input, options.stations);
+  for (auto& station : result.stations) {
+    const LawnScan& first = input.scans[station.first_scan];
+    if (options.stations.average_pose) {
+      const BodyPoseQuery mean = poses.mean_body_pose(
+          first.scan.timestamp_s, input.scans[station.end_scan - 1].scan.timestamp_s);
+      if (!mean.map_from_body) fail_scan(first, "has no pose: " + mean.problem);
+      for (std::size_t i = station.first_scan; i < station.end_scan; ++i) {
+        context.scan_poses[i] = *mean.map_from_body;
+      }
+    }
+    station.map_from_body = context.scan_poses[station.first_scan];
+  }
+  if (options.refine_with_level_scans) {
+    std::vector<Pose2> before;
+    for (const auto& station : result.stations)
+      before.push_back(planar_pose(station.map_from_body));
+    refine_stations(context, result.stations);
+    for (std::size_t s = 0; s < result.stations.size(); ++s) {
+      const Pose2 after = planar_pose(result.stations[s].map_from_body);
+      result.stations[s].correction = Pose2(after.translation() - before[s].translation(),
+                                            normalize_angle(after.theta() - before[s].theta()));
+    }
+  }
+
+  std::size_t level_scans = 0;
+  std::size_t tilted_scans = 0;
+  std::size_t points = 0;
+  for (const auto& station : result.stations) {
+    for (std::size_t i = station.first_scan; i < station.end_scan; ++i) {
+      const bool level = is_level(input.scans[i], options.stations);
+      if (!level && !options.use_tilted_scans) continue;
+      const ProjectedScan projected = context.project(i);
+      result.layers.insert(projected, station.pass);
+      points += projected.points.size();
+      if (level) {
+        ++level_scans;
+        result.level_map.insert(level_range_data(projected),
+                                {projected.timestamp_s, planar_pose(context.scan_poses[i])});
+      } else {
+        ++tilted_scans;
+      }
+      if (progress && (i % 8 == 0)) progress({i + 1, input.scans.size(), -1.0});
+    }
+    result.trajectory.push_back(
+        {input.scans[station.first_scan].scan.timestamp_s, planar_pose(station.map_from_body)});
+  }
+  result.objects = extract_objects(result.layers, options.objects);
+
+  Metrics& m = result.metrics;
+  m.set("scans", input.scans.size());
+  m.set("level_scans", level_scans);
+  m.set("tilted_scans", tilted_scans);
+  m.set("points", points);
+  m.set("stations", result.stations.size());
+  m.set("passes", result.stations.empty() ? 0 : result.stations.back().pass + 1);
+  m.set("gps_fixes", poses.fix_count());
+  m.set("imu_orientations", poses.orientation_count());
+  std::size_t refined = 0;
+  double correction_sum = 0.0;
+  double correction_max = 0.0;
+  for (const auto& station : result.stations) {
+    if (!station.refined) continue;
+    ++refined;
+    correction_sum += station.correction.translation().norm();
+    correction_max = std::max(correction_max, station.correction.translation().norm());
+  }
+  m.set("refined_stations", refined);
+  m.set("mean_refinement_m", refined > 0 ? correction_sum / static_cast<double>(refined) : 0.0);
+  m.set("max_refinement_m", correction_max);
+  std::size_t low_objects = 0;
+  for (const auto& object : result.objects)
+    low_objects += object.layer == LawnLayer::kLowObject ? 1 : 0;
+  m.set("objects", result.objects.size());
+  m.set("low_objects", low_objects);
+  m.set("obstacle_objects", result.objects.size() - low_objects);
+  std::array<std::size_t, 4> cells{};
+  if (const auto bounds = result.layers.bounds()) {
+    for (int y = bounds->first.y; y <= bounds->second.y; ++y) {
+      for (int x = bounds->first.x; x <= bounds->second.x; ++x) {
+        ++cells[static_cast<std::size_t>(result.layers.layer({x, y}))];
+      }
+    }
+  }
+  m.set("free_cells", cells[static_cast<std::size_t>(LawnLayer::kFree)]);
+  m.set("low_object_cells", cells[static_cast<std::size_t>(LawnLayer::kLowObject)]);
+  m.set("obstacle_cells", cells[static_cast<std::size_t>(LawnLayer::kObstacle)]);
+  m.set("resolution_m", options.layers.resolution_m);
+  m.set("origin_latitude_deg", result.origin.latitude_deg);
+  m.set("origin_longitude_deg", result.origin.longitude_deg);
+  m.set("origin_altitude_m", result.origin.altitude_m);
+  m.set("wall_time_s",
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return result;
+}
+
+void write_lawn_outputs(const std::filesystem::path& directory, const LawnJobResult& result,
+                        const LawnJobOptions& options) {
+  write_map(directory, result.level_map.grid(), {{&result.trajectory, {220, 30, 30}, 1}},
+            options.map_export);
+  std::vector<Eigen::Vector2d> stations;
+  for (const auto& pose : result.trajectory) stations.push_back(pose.pose.translation());
+  write_png(directory / "layers.png",
+            render_lawn_map(result.layers, result.objects, stations).image);
+  write_objects_json(directory / "objects.json", result.objects, options.layers.resolution_m);
+  write_tum(directory / "stations.tum", result.trajectory);
+  result.metrics.write(directory);
+}
+
+}  // namespace laserslam
