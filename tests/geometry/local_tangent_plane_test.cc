@@ -26,10 +26,10 @@ TEST(Geodetic, EcefOfReferencePointsOnTheEllipsoid) {
 }
 
 TEST(Geodetic, RoundTripThroughEcef) {
-  for (const GeodeticPosition& p :
-       {GeodeticPosition{48.137, 11.575, 519.0}, GeodeticPosition{-33.86, 151.21, 3.0},
-        GeodeticPosition{89.9999, -45.0, 10.0}, GeodeticPosition{0.0, 179.999, -20.0}}) {
-    const GeodeticPosition back = ecef_to_geodetic(geodetic_to_ecef(p));
+  for (const GeodeticPoint& p :
+       {GeodeticPoint{48.137, 11.575, 519.0}, GeodeticPoint{-33.86, 151.21, 3.0},
+        GeodeticPoint{89.9999, -45.0, 10.0}, GeodeticPoint{0.0, 179.999, -20.0}}) {
+    const GeodeticPoint back = ecef_to_geodetic(geodetic_to_ecef(p));
     EXPECT_NEAR(back.latitude_deg, p.latitude_deg, 1e-11);
     EXPECT_NEAR(back.longitude_deg, p.longitude_deg, 1e-11);
     EXPECT_NEAR(back.altitude_m, p.altitude_m, 1e-6);

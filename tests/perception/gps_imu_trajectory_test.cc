@@ -14,11 +14,11 @@
 namespace laserslam {
 namespace {
 
-const GeodeticPosition kOrigin{48.0, 11.0, 500.0};
+const GeodeticPoint kOrigin{48.0, 11.0, 500.0};
 
 GpsFix fix_at(const LocalTangentPlane& plane, double t, const Eigen::Vector3d& enu,
               int quality = 4) {
-  const GeodeticPosition p = plane.to_geodetic(enu);
+  const GeodeticPoint p = plane.to_geodetic(enu);
   GpsFix fix;
   fix.timestamp_s = t;
   fix.latitude_deg = p.latitude_deg;

@@ -16,7 +16,7 @@ constexpr double kB = kA * (1.0 - kF);   // semi-minor axis
 
 }  // namespace
 
-Eigen::Vector3d geodetic_to_ecef(const GeodeticPosition& position) {
+Eigen::Vector3d geodetic_to_ecef(const GeodeticPoint& position) {
   const double lat = deg_to_rad(position.latitude_deg);
   const double lon = deg_to_rad(position.longitude_deg);
   const double sin_lat = std::sin(lat);
@@ -27,12 +27,12 @@ Eigen::Vector3d geodetic_to_ecef(const GeodeticPosition& position) {
           (n * (1.0 - kE2) + h) * sin_lat};
 }
 
-GeodeticPosition ecef_to_geodetic(const Eigen::Vector3d& ecef_m) {
+GeodeticPoint ecef_to_geodetic(const Eigen::Vector3d& ecef_m) {
   const double x = ecef_m.x();
   const double y = ecef_m.y();
   const double z = ecef_m.z();
   const double p = std::hypot(x, y);
-  GeodeticPosition result;
+  GeodeticPoint result;
   result.longitude_deg = rad_to_deg(std::atan2(y, x));
   if (p < 1e-9) {  // on the polar axis
     result.latitude_deg = z >= 0.0 ? 90.0 : -90.0;
@@ -60,7 +60,7 @@ GeodeticPosition ecef_to_geodetic(const Eigen::Vector3d& ecef_m) {
   return result;
 }
 
-LocalTangentPlane::LocalTangentPlane(const GeodeticPosition& origin) : origin_(origin) {
+LocalTangentPlane::LocalTangentPlane(const GeodeticPoint& origin) : origin_(origin) {
   if (!(std::abs(origin.latitude_deg) <= 90.0) || !(std::abs(origin.longitude_deg) <= 180.0) ||
       !std::isfinite(origin.altitude_m)) {
     throw std::invalid_argument("local tangent plane origin off the globe: latitude " +
@@ -79,11 +79,11 @@ LocalTangentPlane::LocalTangentPlane(const GeodeticPosition& origin) : origin_(o
       cl * co, cl * so, sl;
 }
 
-Eigen::Vector3d LocalTangentPlane::to_enu(const GeodeticPosition& position) const {
+Eigen::Vector3d LocalTangentPlane::to_enu(const GeodeticPoint& position) const {
   return enu_from_ecef_ * (geodetic_to_ecef(position) - origin_ecef_m_);
 }
 
-GeodeticPosition LocalTangentPlane::to_geodetic(const Eigen::Vector3d& enu_m) const {
+GeodeticPoint LocalTangentPlane::to_geodetic(const Eigen::Vector3d& enu_m) const {
   return ecef_to_geodetic(origin_ecef_m_ + enu_from_ecef_.transpose() * enu_m);
 }
 

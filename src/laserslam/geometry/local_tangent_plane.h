@@ -6,7 +6,7 @@ namespace laserslam {
 
 // A position on the WGS84 ellipsoid: latitude/longitude in decimal degrees (north and east
 // positive), height above the ellipsoid in metres.
-struct GeodeticPosition {
+struct GeodeticPoint {
   double latitude_deg = 0.0;
   double longitude_deg = 0.0;
   double altitude_m = 0.0;
@@ -18,22 +18,22 @@ inline constexpr double kWgs84Flattening = 1.0 / 298.257223563;
 
 // Earth-centred, earth-fixed Cartesian coordinates (m) of a geodetic position and back.
 // ecef_to_geodetic iterates Bowring's latitude formula to below 1e-12 rad near the surface.
-Eigen::Vector3d geodetic_to_ecef(const GeodeticPosition& position);
-GeodeticPosition ecef_to_geodetic(const Eigen::Vector3d& ecef_m);
+Eigen::Vector3d geodetic_to_ecef(const GeodeticPoint& position);
+GeodeticPoint ecef_to_geodetic(const Eigen::Vector3d& ecef_m);
 
 // A local East-North-Up frame tangent to the ellipsoid at `origin`: x east, y north, z up (m).
 // Over a lawn or a city block the frame is metric to well below a millimetre, so GPS fixes
 // become map positions with it. Throws std::invalid_argument for an origin off the globe.
 class LocalTangentPlane {
  public:
-  explicit LocalTangentPlane(const GeodeticPosition& origin);
+  explicit LocalTangentPlane(const GeodeticPoint& origin);
 
-  const GeodeticPosition& origin() const { return origin_; }
-  Eigen::Vector3d to_enu(const GeodeticPosition& position) const;
-  GeodeticPosition to_geodetic(const Eigen::Vector3d& enu_m) const;
+  const GeodeticPoint& origin() const { return origin_; }
+  Eigen::Vector3d to_enu(const GeodeticPoint& position) const;
+  GeodeticPoint to_geodetic(const Eigen::Vector3d& enu_m) const;
 
  private:
-  GeodeticPosition origin_;
+  GeodeticPoint origin_;
   Eigen::Vector3d origin_ecef_m_;
   Eigen::Matrix3d enu_from_ecef_;  // rows: east, north, up unit vectors in ECEF
 };

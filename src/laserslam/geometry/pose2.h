@@ -22,7 +22,7 @@ class Pose2 {
   Eigen::Matrix3d matrix() const;  // homogeneous 3x3
 
   Pose2 inverse() const;
-  Pose2 operator*(const Pose2& other) const;                   // composition (this ⊕ other)
+  Pose2 operator*(const Pose2& other) const;                      // composition (this ⊕ other)
   Eigen::Vector2d operator*(const Eigen::Vector2d& point) const;  // transform a point
 
   // The motion that takes `from` to `to`, expressed in the frame of `from`: from⁻¹ · to.

@@ -4,16 +4,15 @@
 
 namespace laserslam {
 
-std::optional<Pose2> pose_at(const Trajectory& trajectory, double timestamp_s,
-                             double tolerance_s) {
+std::optional<Pose2> pose_at(const Trajectory& trajectory, double timestamp_s, double tolerance_s) {
   if (trajectory.empty()) return std::nullopt;
   if (timestamp_s < trajectory.front().timestamp_s - tolerance_s ||
       timestamp_s > trajectory.back().timestamp_s + tolerance_s) {
     return std::nullopt;
   }
-  const auto after = std::lower_bound(
-      trajectory.begin(), trajectory.end(), timestamp_s,
-      [](const StampedPose2& pose, double t) { return pose.timestamp_s < t; });
+  const auto after =
+      std::lower_bound(trajectory.begin(), trajectory.end(), timestamp_s,
+                       [](const StampedPose2& pose, double t) { return pose.timestamp_s < t; });
   if (after == trajectory.begin()) return after->pose;
   if (after == trajectory.end()) return trajectory.back().pose;
   const auto before = after - 1;

@@ -2,7 +2,9 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <numbers>
 #include <unordered_map>
 
 #include "laserslam/common/validate.h"
@@ -14,18 +16,16 @@ namespace {
 // one sigma off costs 5% of a perfect match.
 constexpr double kCoarsePriorWeight = 0.1;
 constexpr std::size_t kCoarsePoints = 150;
+// Normal directions are binned in 45° sectors; a map point also serves the two sectors beside
+// its own, so that normals up to about 67° apart can meet in the coarse search.
+constexpr int kBins = 8;
 
-// Gaussian likelihood field of the map points on a raster: exp(-d²/2σ²), d to the nearest point.
+// Gaussian likelihood field of a point set on a raster: exp(-d²/2σ²), d to the nearest point.
 class LikelihoodField {
  public:
-  LikelihoodField(const std::vector<Eigen::Vector2d>& points, double sigma_m)
-      : resolution_(0.5 * sigma_m) {
-    Eigen::Vector2d low = points.front();
-    Eigen::Vector2d high = points.front();
-    for (const auto& p : points) {
-      low = low.cwiseMin(p);
-      high = high.cwiseMax(p);
-    }
+  LikelihoodField(const std::vector<Eigen::Vector2d>& points, double sigma_m,
+                  const Eigen::Vector2d& low, const Eigen::Vector2d& high)
+      : resolution_(0.75 * sigma_m) {
     const double margin = 3.0 * sigma_m;
     origin_ = low - Eigen::Vector2d::Constant(margin);
     width_ = static_cast<int>(std::ceil((high.x() - low.x() + 2 * margin) / resolution_)) + 1;
@@ -66,56 +66,12 @@ class LikelihoodField {
   std::vector<float> values_;
 };
 
-// Map points in a hash grid with a local line normal each (PCA of the neighbours), for PL-ICP.
-class NormalIndex {
+// Points in a hash grid of cell size `radius`, for neighbour queries.
+class PointIndex {
  public:
-  NormalIndex(const std::vector<Eigen::Vector2d>& points, double gate_m)
-      : points_(points), cell_(gate_m) {
+  PointIndex(const std::vector<Eigen::Vector2d>& points, double radius)
+      : points_(points), cell_(radius) {
     for (std::size_t i = 0; i < points_.size(); ++i) buckets_[key(points_[i])].push_back(i);
-    normals_.resize(points_.size(), Eigen::Vector2d::Zero());
-    for (std::size_t i = 0; i < points_.size(); ++i) {
-      Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-      std::vector<std::size_t> near;
-      for_neighbours(points_[i], [&](std::size_t j) {
-        if ((points_[j] - points_[i]).squaredNorm() <= cell_ * cell_) near.push_back(j);
-      });
-      if (near.size() < 3) continue;
-      for (const std::size_t j : near) mean += points_[j];
-      mean /= static_cast<double>(near.size());
-      Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
-      for (const std::size_t j : near)
-        scatter += (points_[j] - mean) * (points_[j] - mean).transpose();
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(scatter);
-      // Line-like neighbourhoods only; blobs keep a zero normal (point-to-point).
-      if (solver.eigenvalues()(0) < 0.1 * solver.eigenvalues()(1))
-        normals_[i] = solver.eigenvectors().col(0);
-    }
-  }
-
-  // Index of the nearest map point within the gate, or -1.
-  std::ptrdiff_t nearest(const Eigen::Vector2d& p) const {
-    std::ptrdiff_t best = -1;
-    double best_d2 = cell_ * cell_;
-    for_neighbours(p, [&](std::size_t j) {
-      const double d2 = (points_[j] - p).squaredNorm();
-      if (d2 <= best_d2) {
-        best_d2 = d2;
-        best = static_cast<std::ptrdiff_t>(j);
-      }
-    });
-    return best;
-  }
-  const Eigen::Vector2d& point(std::size_t i) const { return points_[i]; }
-  const Eigen::Vector2d& normal(std::size_t i) const { return normals_[i]; }
-
- private:
-  std::int64_t key(const Eigen::Vector2d& p) const { return key(cell_x(p), cell_y(p)); }
-  static std::int64_t key(std::int64_t x, std::int64_t y) { return (x << 32) ^ (y & 0xffffffff); }
-  std::int64_t cell_x(const Eigen::Vector2d& p) const {
-    return static_cast<std::int64_t>(std::floor(p.x() / cell_));
-  }
-  std::int64_t cell_y(const Eigen::Vector2d& p) const {
-    return static_cast<std::int64_t>(std::floor(p.y() / cell_));
   }
   template <typename F>
   void for_neighbours(const Eigen::Vector2d& p, F&& f) const {
@@ -130,11 +86,56 @@ class NormalIndex {
     }
   }
 
+ private:
+  std::int64_t key(const Eigen::Vector2d& p) const { return key(cell_x(p), cell_y(p)); }
+  static std::int64_t key(std::int64_t x, std::int64_t y) {
+    return static_cast<std::int64_t>(static_cast<std::uint64_t>(x) << 32) ^ (y & 0xffffffff);
+  }
+  std::int64_t cell_x(const Eigen::Vector2d& p) const {
+    return static_cast<std::int64_t>(std::floor(p.x() / cell_));
+  }
+  std::int64_t cell_y(const Eigen::Vector2d& p) const {
+    return static_cast<std::int64_t>(std::floor(p.y() / cell_));
+  }
+
   const std::vector<Eigen::Vector2d>& points_;
   double cell_;
   std::unordered_map<std::int64_t, std::vector<std::size_t>> buckets_;
-  std::vector<Eigen::Vector2d> normals_;
 };
+
+// Unit normals of line-like neighbourhoods (PCA), turned towards the sensor that saw the point;
+// zero where the neighbourhood is a blob or too sparse.
+std::vector<Eigen::Vector2d> oriented_normals(const SensedPoints& set, double radius) {
+  const PointIndex index(set.points, radius);
+  std::vector<Eigen::Vector2d> normals(set.points.size(), Eigen::Vector2d::Zero());
+  std::vector<std::size_t> near;
+  for (std::size_t i = 0; i < set.points.size(); ++i) {
+    near.clear();
+    index.for_neighbours(set.points[i], [&](std::size_t j) {
+      if ((set.points[j] - set.points[i]).squaredNorm() <= radius * radius) near.push_back(j);
+    });
+    if (near.size() < 4) continue;
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (const std::size_t j : near) mean += set.points[j];
+    mean /= static_cast<double>(near.size());
+    Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+    for (const std::size_t j : near) {
+      scatter += (set.points[j] - mean) * (set.points[j] - mean).transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(scatter);
+    if (solver.eigenvalues()(0) >= 0.1 * solver.eigenvalues()(1)) continue;
+    Eigen::Vector2d normal = solver.eigenvectors().col(0);
+    if (normal.dot(set.sensors[i] - set.points[i]) < 0.0) normal = -normal;
+    normals[i] = normal;
+  }
+  return normals;
+}
+
+int bin_of(const Eigen::Vector2d& normal) {
+  const double angle = std::atan2(normal.y(), normal.x());
+  const int bin = static_cast<int>(std::lround(angle / (2.0 * std::numbers::pi / kBins)));
+  return ((bin % kBins) + kBins) % kBins;
+}
 
 Eigen::Vector2d perp(const Eigen::Vector2d& v) { return {-v.y(), v.x()}; }
 
@@ -153,6 +154,8 @@ void SimpleScanMatcherOptions::validate() const {
   require_positive(prior_sigma_m, "prior_sigma_m");
   require_positive(prior_sigma_rad, "prior_sigma_rad");
   require_positive(icp_gate_m, "icp_gate_m");
+  require_positive(normal_radius_m, "normal_radius_m");
+  require_in_range(min_normal_cosine, -1.0, 1.0, "min_normal_cosine");
   require_positive(range_noise_m, "range_noise_m");
   require_in_range(icp_iterations, 0, 1000, "icp_iterations");
   require_in_range(min_matched_fraction, 0.0, 1.0, "min_matched_fraction");
@@ -161,35 +164,79 @@ void SimpleScanMatcherOptions::validate() const {
 SimpleScanMatcher::SimpleScanMatcher(SimpleScanMatcherOptions options)
     : options_((options.validate(), options)) {}
 
-ScanMatch SimpleScanMatcher::match(const std::vector<Eigen::Vector2d>& map_points,
-                                   const std::vector<Eigen::Vector2d>& scan_points) const {
+ScanMatch SimpleScanMatcher::match(const SensedPoints& map, const SensedPoints& scan,
+                                   const std::optional<MatchPrior>& prior) const {
   ScanMatch result;
-  if (map_points.empty() || scan_points.empty()) return result;
-  const auto& o = options_;
-  // Coarse: exhaustive search of the window on a decimated scan.
-  const LikelihoodField field(map_points, o.field_sigma_m);
-  std::vector<Eigen::Vector2d> coarse;
-  const std::size_t stride = std::max<std::size_t>(1, scan_points.size() / kCoarsePoints);
-  for (std::size_t i = 0; i < scan_points.size(); i += stride) coarse.push_back(scan_points[i]);
+  if (map.points.empty() || scan.points.empty()) return result;
+  SimpleScanMatcherOptions o = options_;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  if (prior) {
+    o.prior_sigma_m = prior->sigma_m;
+    o.prior_sigma_rad = prior->sigma_rad;
+    o.search_radius_m = std::min(o.search_radius_m, 3.0 * prior->sigma_m);
+    o.search_angle_rad = std::min(o.search_angle_rad, 3.0 * prior->sigma_rad);
+    mean = {prior->mean.x(), prior->mean.y(), prior->mean.theta()};
+  }
+  const std::vector<Eigen::Vector2d> map_normals = oriented_normals(map, o.normal_radius_m);
+  const std::vector<Eigen::Vector2d> scan_normals = oriented_normals(scan, o.normal_radius_m);
+
+  // Coarse: exhaustive search of the window on a decimated scan, each point scored in the field
+  // of the map points whose normals face its way (blobs in the field of blobs).
+  Eigen::Vector2d low = map.points.front();
+  Eigen::Vector2d high = map.points.front();
+  for (const auto& p : map.points) {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  std::array<std::vector<Eigen::Vector2d>, kBins + 1> binned;  // the last: blobs
+  for (std::size_t i = 0; i < map.points.size(); ++i) {
+    if (map_normals[i].squaredNorm() < 0.5) {
+      binned[kBins].push_back(map.points[i]);
+      continue;
+    }
+    const int b = bin_of(map_normals[i]);
+    for (const int d : {-1, 0, 1}) {
+      binned[static_cast<std::size_t>((b + d + kBins) % kBins)].push_back(map.points[i]);
+    }
+  }
+  std::vector<LikelihoodField> fields;
+  fields.reserve(kBins + 1);
+  for (const auto& points : binned) fields.emplace_back(points, o.field_sigma_m, low, high);
+
+  std::vector<std::size_t> coarse;
+  const std::size_t stride = std::max<std::size_t>(1, scan.points.size() / kCoarsePoints);
+  for (std::size_t i = 0; i < scan.points.size(); i += stride) {
+    if (o.match_blobs || scan_normals[i].squaredNorm() > 0.5) coarse.push_back(i);
+  }
   const int steps_xy = static_cast<int>(std::floor(o.search_radius_m / o.coarse_step_m + 1e-9));
   const int steps_a =
       static_cast<int>(std::floor(o.search_angle_rad / o.coarse_angle_step_rad + 1e-9));
   double best_score = -1e300;
-  Eigen::Vector3d best = Eigen::Vector3d::Zero();
+  Eigen::Vector3d best = mean;
   std::vector<Eigen::Vector2d> rotated(coarse.size());
-  for (int ia = -steps_a; ia <= steps_a; ++ia) {
-    const double angle = ia * o.coarse_angle_step_rad;
+  std::vector<const LikelihoodField*> field_of(coarse.size());
+  for (int ia = -steps_a; ia <= steps_a && !coarse.empty(); ++ia) {
+    const double angle = mean.z() + ia * o.coarse_angle_step_rad;
     const Eigen::Rotation2Dd rotation(angle);
-    for (std::size_t i = 0; i < coarse.size(); ++i) rotated[i] = rotation * coarse[i];
-    const double angle_cost = 0.5 * angle * angle / (o.prior_sigma_rad * o.prior_sigma_rad);
+    for (std::size_t k = 0; k < coarse.size(); ++k) {
+      const std::size_t i = coarse[k];
+      rotated[k] = rotation * scan.points[i];
+      const bool blob = scan_normals[i].squaredNorm() < 0.5;
+      field_of[k] =
+          &fields[blob ? kBins : static_cast<std::size_t>(bin_of(rotation * scan_normals[i]))];
+    }
+    const double da = angle - mean.z();
+    const double angle_cost = 0.5 * da * da / (o.prior_sigma_rad * o.prior_sigma_rad);
     for (int iy = -steps_xy; iy <= steps_xy; ++iy) {
       for (int ix = -steps_xy; ix <= steps_xy; ++ix) {
-        const Eigen::Vector2d shift(ix * o.coarse_step_m, iy * o.coarse_step_m);
+        const Eigen::Vector2d offset(ix * o.coarse_step_m, iy * o.coarse_step_m);
+        const Eigen::Vector2d shift = mean.head<2>() + offset;
         double sum = 0.0;
-        for (const auto& p : rotated) sum += field.at(p + shift);
-        const double prior =
-            0.5 * shift.squaredNorm() / (o.prior_sigma_m * o.prior_sigma_m) + angle_cost;
-        const double score = sum / static_cast<double>(rotated.size()) - kCoarsePriorWeight * prior;
+        for (std::size_t k = 0; k < rotated.size(); ++k) sum += field_of[k]->at(rotated[k] + shift);
+        const double prior_cost =
+            0.5 * offset.squaredNorm() / (o.prior_sigma_m * o.prior_sigma_m) + angle_cost;
+        const double score =
+            sum / static_cast<double>(rotated.size()) - kCoarsePriorWeight * prior_cost;
         if (score > best_score) {
           best_score = score;
           best = {shift.x(), shift.y(), angle};
@@ -197,8 +244,10 @@ ScanMatch SimpleScanMatcher::match(const std::vector<Eigen::Vector2d>& map_point
       }
     }
   }
-  // Fine: Gauss-Newton PL-ICP from the coarse optimum, with the same Gaussian prior.
-  const NormalIndex index(map_points, o.icp_gate_m);
+
+  // Fine: Gauss-Newton PL-ICP from the coarse optimum, with the same Gaussian prior; a scan
+  // point corresponds to the nearest map point within the gate whose normal is compatible.
+  const PointIndex index(map.points, o.icp_gate_m);
   Eigen::Vector3d x = best;
   const double w_data = 1.0 / (o.range_noise_m * o.range_noise_m);
   const Eigen::Vector3d w_prior(1.0 / (o.prior_sigma_m * o.prior_sigma_m),
@@ -209,17 +258,32 @@ ScanMatch SimpleScanMatcher::match(const std::vector<Eigen::Vector2d>& map_point
   for (int iteration = 0; iteration <= o.icp_iterations; ++iteration) {
     const Eigen::Rotation2Dd rotation(x.z());
     Eigen::Matrix3d h = w_prior.asDiagonal();
-    Eigen::Vector3d g = w_prior.cwiseProduct(x);
+    Eigen::Vector3d g = w_prior.cwiseProduct(x - mean);
     matched = 0;
     squares = 0.0;
-    for (const auto& p : scan_points) {
-      const Eigen::Vector2d rp = rotation * p;
+    for (std::size_t i = 0; i < scan.points.size(); ++i) {
+      const Eigen::Vector2d rp = rotation * scan.points[i];
       const Eigen::Vector2d q = rp + x.head<2>();
-      const std::ptrdiff_t j = index.nearest(q);
-      if (j < 0) continue;
+      const Eigen::Vector2d n_scan = rotation * scan_normals[i];
+      std::ptrdiff_t j_best = -1;
+      double best_d2 = o.icp_gate_m * o.icp_gate_m;
+      index.for_neighbours(q, [&](std::size_t j) {
+        const double d2 = (map.points[j] - q).squaredNorm();
+        if (d2 > best_d2) return;
+        const Eigen::Vector2d& n_map = map_normals[j];
+        const bool map_blob = n_map.squaredNorm() < 0.5;
+        const bool scan_blob = n_scan.squaredNorm() < 0.5;
+        if (map_blob != scan_blob || (map_blob && !o.match_blobs) ||
+            (!map_blob && n_map.dot(n_scan) < o.min_normal_cosine)) {
+          return;
+        }
+        best_d2 = d2;
+        j_best = static_cast<std::ptrdiff_t>(j);
+      });
+      if (j_best < 0) continue;
       ++matched;
-      const Eigen::Vector2d& n = index.normal(static_cast<std::size_t>(j));
-      const Eigen::Vector2d d = q - index.point(static_cast<std::size_t>(j));
+      const auto j = static_cast<std::size_t>(j_best);
+      const Eigen::Vector2d d = q - map.points[j];
       const auto add = [&](const Eigen::Vector2d& axis) {
         const Eigen::Vector3d jac(axis.x(), axis.y(), axis.dot(perp(rp)));
         const double r = axis.dot(d);
@@ -227,8 +291,8 @@ ScanMatch SimpleScanMatcher::match(const std::vector<Eigen::Vector2d>& map_point
         g += w_data * jac * r;
         squares += r * r;
       };
-      if (n.squaredNorm() > 0.5) {
-        add(n);
+      if (map_normals[j].squaredNorm() > 0.5) {
+        add(map_normals[j]);
       } else {
         add(Eigen::Vector2d::UnitX());
         add(Eigen::Vector2d::UnitY());
@@ -236,14 +300,21 @@ ScanMatch SimpleScanMatcher::match(const std::vector<Eigen::Vector2d>& map_point
     }
     if (iteration == o.icp_iterations) break;
     const Eigen::Vector3d step = -h.ldlt().solve(g);
+    const Eigen::Vector3d before = x;
     x += step;
-    if (step.head<2>().norm() < 1e-6 && std::abs(step.z()) < 1e-7) break;
+    // Local refinement only (see the header): clamp to the trust region about the coarse optimum.
+    const double reach = 1.5 * o.coarse_step_m;
+    const Eigen::Vector2d moved = x.head<2>() - best.head<2>();
+    if (moved.norm() > reach) x.head<2>() = best.head<2>() + reach / moved.norm() * moved;
+    x.z() = std::clamp(x.z(), best.z() - 1.5 * o.coarse_angle_step_rad,
+                       best.z() + 1.5 * o.coarse_angle_step_rad);
+    if ((x - before).head<2>().norm() < 1e-6 && std::abs(x.z() - before.z()) < 1e-7) break;
   }
   result.matched = matched;
   result.rms_m = matched > 0 ? std::sqrt(squares / static_cast<double>(matched)) : 0.0;
   result.accepted = matched >= o.min_matched_points &&
                     static_cast<double>(matched) >=
-                        o.min_matched_fraction * static_cast<double>(scan_points.size());
+                        o.min_matched_fraction * static_cast<double>(scan.points.size());
   if (result.accepted) result.correction = Pose2(x.x(), x.y(), x.z());
   return result;
 }

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "laserslam/geometry/pose2.h"
@@ -22,6 +23,14 @@ struct SimpleScanMatcherOptions {
   double prior_sigma_rad = 0.02;
   // Fine step: point-to-line ICP with this correspondence gate and range noise.
   double icp_gate_m = 0.10;
+  // Neighbourhood for the surface normals (PCA), and the least cosine between the oriented
+  // normals of two points that may correspond.
+  double normal_radius_m = 0.10;
+  double min_normal_cosine = 0.8;
+  // Points without a line-like neighbourhood (posts, corners) are matched point to point only
+  // when this is set: seen from different sides a post's points lie centimetres apart, which
+  // biases the match more than it helps.
+  bool match_blobs = false;
   double range_noise_m = 0.01;
   int icp_iterations = 20;
   // A match needs this many points within the gate, and this share of the scan's points.
@@ -38,12 +47,23 @@ struct SimpleScanMatcherOptions {
     v("prior_sigma_m", prior_sigma_m);
     v("prior_sigma_rad", prior_sigma_rad);
     v("icp_gate_m", icp_gate_m);
+    v("normal_radius_m", normal_radius_m);
+    v("min_normal_cosine", min_normal_cosine);
+    v("match_blobs", match_blobs);
     v("range_noise_m", range_noise_m);
     v("icp_iterations", icp_iterations);
     v("min_matched_points", min_matched_points);
     v("min_matched_fraction", min_matched_fraction);
   }
   void validate() const;
+};
+
+// Points on the plane with the position of the sensor that saw each: the matcher orients every
+// point's surface normal towards its sensor, so that the two faces of a thin object (a table
+// top seen from the north and from the south) are never taken for one another.
+struct SensedPoints {
+  std::vector<Eigen::Vector2d> points;
+  std::vector<Eigen::Vector2d> sensors;  // one per point
 };
 
 struct ScanMatch {
@@ -56,15 +76,31 @@ struct ScanMatch {
 // A small scan-to-map matcher for 2D point sets (a stand-in until the SLAM matcher lands; kept in
 // its own file so that it can be swapped): a correlative search over a window of poses, scoring
 // the points in a Gaussian likelihood field of the map points (Olson 2009, "Real-time
-// correlative scan matching"), then Gauss-Newton point-to-line ICP (Censi 2008, PL-ICP) from the
-// best pose, both regularised by a Gaussian prior on the pose change. Points and map are in the
-// same frame; the correction is about that frame's origin, so centre them near the scan.
+// correlative scan matching") with one field per direction of the surface normal, then
+// Gauss-Newton point-to-line ICP (Censi 2008, PL-ICP) between points of compatible normals
+// (points on lines only with points on lines facing the same way; blobs such as posts only
+// with blobs, and only when asked), both
+// regularised by a Gaussian prior on the pose change. Points and map are in the same frame; the
+// correction is about that frame's origin, so centre them near the scan.
+// What is known of the correction before matching: its mean and spread (1 sigma), when known
+// better than the options say (e.g. a GPS pose's standard error; a mean other than identity
+// when the scan was corrected before and the prior still refers to its first pose).
+struct MatchPrior {
+  Pose2 mean;
+  double sigma_m = 0.5;
+  double sigma_rad = 0.02;
+};
+
 class SimpleScanMatcher {
  public:
   explicit SimpleScanMatcher(SimpleScanMatcherOptions options = {});
 
-  ScanMatch match(const std::vector<Eigen::Vector2d>& map_points,
-                  const std::vector<Eigen::Vector2d>& scan_points) const;
+  // The coarse window is the options' or three prior sigmas, whichever is smaller, about the
+  // prior's mean. ICP then refines locally: it may move at most 1.5 coarse steps (translation
+  // and angle) from the coarse optimum, so that it cannot slide along a direction the scene
+  // leaves open.
+  ScanMatch match(const SensedPoints& map, const SensedPoints& scan,
+                  const std::optional<MatchPrior>& prior = std::nullopt) const;
 
  private:
   SimpleScanMatcherOptions options_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "laserslam/common/validate.h"
 
@@ -15,9 +16,12 @@ std::string seconds(double value) {
   return text;
 }
 
-GeodeticPosition choose_origin(const std::vector<GpsFix>& fixes, int min_quality,
-                               const std::optional<GeodeticPosition>& origin) {
+GeodeticPoint choose_origin(const std::vector<GpsFix>& fixes, const GpsImuPoseOptions& options,
+                            const std::optional<GeodeticPoint>& origin) {
   if (origin) return *origin;
+  const auto& fixed = options.origin_lat_lon_alt;
+  if (fixed.size() == 3) return {fixed[0], fixed[1], fixed[2]};
+  const int min_quality = options.min_fix_quality;
   for (const auto& fix : fixes) {
     if (fix.fix_quality >= min_quality) {
       return {fix.latitude_deg, fix.longitude_deg, fix.altitude_m};
@@ -81,13 +85,20 @@ void GpsImuPoseOptions::validate() const {
   for (const double value : gps_antenna_m) {
     require(std::isfinite(value), "gps_antenna_m", "must be finite");
   }
+  if (!origin_lat_lon_alt.empty()) {
+    require(origin_lat_lon_alt.size() == 3, "origin_lat_lon_alt",
+            "expected [latitude_deg, longitude_deg, altitude_m] or nothing");
+    require(std::abs(origin_lat_lon_alt[0]) <= 90.0, "origin_lat_lon_alt", "latitude out of range");
+    require(std::abs(origin_lat_lon_alt[1]) <= 180.0, "origin_lat_lon_alt",
+            "longitude out of range");
+    require(std::isfinite(origin_lat_lon_alt[2]), "origin_lat_lon_alt", "altitude must be finite");
+  }
 }
 
 GpsImuTrajectory::GpsImuTrajectory(std::vector<GpsFix> fixes, std::vector<ImuSample> imu,
                                    const GpsImuPoseOptions& options,
-                                   std::optional<GeodeticPosition> origin)
-    : options_((options.validate(), options)),
-      plane_(choose_origin(fixes, options.min_fix_quality, origin)) {
+                                   std::optional<GeodeticPoint> origin)
+    : options_((options.validate(), options)), plane_(choose_origin(fixes, options, origin)) {
   const auto by_time = [](const auto& a, const auto& b) { return a.timestamp_s < b.timestamp_s; };
   std::stable_sort(fixes.begin(), fixes.end(), by_time);
   std::stable_sort(imu.begin(), imu.end(), by_time);
@@ -159,15 +170,23 @@ BodyPoseQuery GpsImuTrajectory::mean_body_pose(double t0_s, double t1_s) const {
     if (!end.map_from_body) return end;
   }
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Vector2d squares = Eigen::Vector2d::Zero();
   std::size_t fixes = 0;
   for (const auto& fix : fixes_) {
     if (fix.timestamp_s < t0_s || fix.timestamp_s > t1_s) continue;
     sum += fix.enu_m;
+    squares += fix.enu_m.head<2>().cwiseAbs2();
     ++fixes;
   }
   std::optional<Eigen::Vector3d> antenna;
   if (fixes > 0) {
-    antenna = Eigen::Vector3d(sum / static_cast<double>(fixes));
+    const double n = static_cast<double>(fixes);
+    antenna = Eigen::Vector3d(sum / n);
+    if (fixes > 1) {
+      // Sample variance per axis (mean of the two), over n for the mean's standard error.
+      const Eigen::Vector2d variance = (squares - n * antenna->head<2>().cwiseAbs2()) / (n - 1.0);
+      query.position_sigma_m = std::sqrt(std::max(0.0, 0.5 * variance.sum()) / n);
+    }
   } else {
     antenna = antenna_at(middle, query.problem);
   }
@@ -184,6 +203,22 @@ BodyPoseQuery GpsImuTrajectory::mean_body_pose(double t0_s, double t1_s) const {
   std::optional<Eigen::Quaterniond> orientation;
   if (reference) {
     orientation = Eigen::Quaterniond(q_sum.normalized());
+    // Heading scatter about the mean, for the standard error of the mean heading.
+    double yaw_squares = 0.0;
+    std::size_t samples = 0;
+    const Eigen::Vector3d mean_x = *orientation * Eigen::Vector3d::UnitX();
+    const double mean_yaw = std::atan2(mean_x.y(), mean_x.x());
+    for (const auto& sample : orientations_) {
+      if (sample.timestamp_s < t0_s || sample.timestamp_s > t1_s) continue;
+      const Eigen::Vector3d x = sample.map_from_imu * Eigen::Vector3d::UnitX();
+      const double d = std::remainder(std::atan2(x.y(), x.x()) - mean_yaw, 2.0 * std::numbers::pi);
+      yaw_squares += d * d;
+      ++samples;
+    }
+    if (samples > 1) {
+      const double n = static_cast<double>(samples);
+      query.yaw_sigma_rad = std::sqrt(yaw_squares / (n - 1.0) / n);
+    }
   } else {
     orientation = orientation_at(middle, query.problem);
   }

@@ -30,6 +30,9 @@ struct GpsImuPoseOptions {
   double imu_yaw_offset_rad = 0.0;
   // GPS antenna in the body frame (m): forward, left, up.
   std::vector<double> gps_antenna_m = {0.0, 0.0, 0.0};
+  // Origin of the map frame [latitude_deg, longitude_deg, altitude_m]; empty: the first valid
+  // fix. A fixed origin puts runs of different days (repeated passes) in one frame.
+  std::vector<double> origin_lat_lon_alt;
 
   template <typename Visitor>
   void visit(Visitor& v) {
@@ -40,6 +43,7 @@ struct GpsImuPoseOptions {
     v("use_gps_altitude", use_gps_altitude);
     v("imu_yaw_offset_rad", imu_yaw_offset_rad);
     v("gps_antenna_m", gps_antenna_m);
+    v("origin_lat_lon_alt", origin_lat_lon_alt);
   }
   void validate() const;
 };
@@ -48,17 +52,21 @@ struct GpsImuPoseOptions {
 struct BodyPoseQuery {
   std::optional<Eigen::Isometry3d> map_from_body;
   std::string problem;
+  // Of a mean pose: standard errors of the mean horizontal position (per axis) and heading,
+  // from the scatter of the samples averaged (0 when fewer than two).
+  double position_sigma_m = 0.0;
+  double yaw_sigma_rad = 0.0;
 };
 
 // Known poses from GPS + IMU. The map frame is the local east-north-up plane at `origin`
-// (default: the first valid fix). Positions are interpolated linearly between the fixes around
-// a time, orientations spherically between the IMU samples around it, so poses arrive at the
-// scans' times whatever the sensors' rates.
+// (default: options.origin_lat_lon_alt, else the first valid fix). Positions are interpolated
+// linearly between the fixes around a time, orientations spherically between the IMU samples around
+// it, so poses arrive at the scans' times whatever the sensors' rates.
 class GpsImuTrajectory {
  public:
   GpsImuTrajectory(std::vector<GpsFix> fixes, std::vector<ImuSample> imu,
                    const GpsImuPoseOptions& options,
-                   std::optional<GeodeticPosition> origin = std::nullopt);
+                   std::optional<GeodeticPoint> origin = std::nullopt);
 
   const LocalTangentPlane& plane() const { return plane_; }
   std::size_t fix_count() const { return fixes_.size(); }

@@ -38,13 +38,12 @@ LayerRaster rasterise(const LayeredGrid& grid) {
   return raster;
 }
 
-// Labels (1..n) of the components of the layer's cells dilated by `radius` cells; 0 elsewhere.
-std::vector<int> label_regions(const LayerRaster& raster, LawnLayer layer, int radius, int& count) {
-  const std::size_t size = raster.layers.size();
-  std::vector<char> dilated(size, 0);
+// The cells of `mask` dilated by a square of `radius` cells.
+std::vector<char> dilate(const LayerRaster& raster, const std::vector<char>& mask, int radius) {
+  std::vector<char> dilated(mask.size(), 0);
   for (int y = 0; y < raster.height; ++y) {
     for (int x = 0; x < raster.width; ++x) {
-      if (raster.layers[raster.index(x, y)] != layer) continue;
+      if (mask[raster.index(x, y)] == 0) continue;
       for (int dy = -radius; dy <= radius; ++dy) {
         for (int dx = -radius; dx <= radius; ++dx) {
           const int nx = x + dx;
@@ -56,6 +55,14 @@ std::vector<int> label_regions(const LayerRaster& raster, LawnLayer layer, int r
       }
     }
   }
+  return dilated;
+}
+
+// Labels (1..n) of the components of `cells` dilated by `radius` cells; 0 elsewhere.
+std::vector<int> label_regions(const LayerRaster& raster, const std::vector<char>& cells,
+                               int radius, int& count) {
+  const std::size_t size = raster.layers.size();
+  const std::vector<char> dilated = dilate(raster, cells, radius);
   std::vector<int> labels(size, 0);
   count = 0;
   std::deque<std::pair<int, int>> queue;
@@ -133,6 +140,7 @@ LawnObject make_object(const Gathered& gathered, LawnLayer layer,
 
 void ObjectExtractionOptions::validate() const {
   require_in_range(link_distance_m, 0.0, 10.0, "link_distance_m");
+  require_in_range(obstacle_clearance_m, 0.0, 10.0, "obstacle_clearance_m");
   require_non_negative(top_margin_m, "top_margin_m");
   require_positive(fit.initial_gate_m, "fit_initial_gate_m");
   require_positive(fit.min_gate_m, "fit_min_gate_m");
@@ -147,9 +155,32 @@ std::vector<LawnObject> extract_objects(const LayeredGrid& grid,
   if (raster.layers.empty()) return objects;
   const int radius =
       static_cast<int>(std::ceil(0.5 * options.link_distance_m / grid.resolution_m() - 1e-9));
+  const std::size_t size = raster.layers.size();
+  std::vector<char> obstacle_cells(size, 0);
+  std::vector<char> obstacle_evidence(size, 0);
+  for (int y = 0; y < raster.height; ++y) {
+    for (int x = 0; x < raster.width; ++x) {
+      const std::size_t i = raster.index(x, y);
+      obstacle_cells[i] = raster.layers[i] == LawnLayer::kObstacle;
+      const LayeredCell* cell = grid.find({raster.min.x + x, raster.min.y + y});
+      obstacle_evidence[i] = cell != nullptr && cell->obstacle_hits > 0;
+    }
+  }
+  // Any obstacle-height hit counts here, not only cells that are obstacles by the layer rules:
+  // a wall seen once at level is enough to claim the tilted scans' hits at its foot.
+  const std::vector<char> near_obstacle = dilate(
+      raster, obstacle_evidence,
+      static_cast<int>(std::ceil(options.obstacle_clearance_m / grid.resolution_m() - 1e-9)));
   for (const LawnLayer layer : {LawnLayer::kObstacle, LawnLayer::kLowObject}) {
+    std::vector<char> cells(size, 0);
+    for (std::size_t i = 0; i < size; ++i) {
+      cells[i] = layer == LawnLayer::kObstacle
+                     ? obstacle_cells[i]
+                     : static_cast<char>(raster.layers[i] == LawnLayer::kLowObject &&
+                                         near_obstacle[i] == 0);
+    }
     int count = 0;
-    const std::vector<int> labels = label_regions(raster, layer, radius, count);
+    const std::vector<int> labels = label_regions(raster, cells, radius, count);
     std::vector<Gathered> gathered(static_cast<std::size_t>(count));
     for (int y = 0; y < raster.height; ++y) {
       for (int x = 0; x < raster.width; ++x) {

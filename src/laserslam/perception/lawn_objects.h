@@ -15,6 +15,9 @@ struct ObjectExtractionOptions {
   // along a few curves, so its cells come in strips with unseen cells between them.
   double link_distance_m = 0.3;
   std::size_t min_points = 20;  // smaller regions are noise, not objects
+  // Low-object evidence this close to a cell hit at obstacle height belongs to that obstacle:
+  // the legs under a table top, the foot of a hedge or a post seen by a tilted scan.
+  double obstacle_clearance_m = 0.10;
   // Points within this of an object's top (its 95th height percentile) lie on its top face,
   // inside the outline; the others lie on its vertical faces and trace the outline.
   double top_margin_m = 0.03;
@@ -24,6 +27,7 @@ struct ObjectExtractionOptions {
   void visit(Visitor& v) {
     v("link_distance_m", link_distance_m);
     v("min_points", min_points);
+    v("obstacle_clearance_m", obstacle_clearance_m);
     v("top_margin_m", top_margin_m);
     v("fit_initial_gate_m", fit.initial_gate_m);
     v("fit_min_gate_m", fit.min_gate_m);

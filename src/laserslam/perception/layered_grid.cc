@@ -158,17 +158,21 @@ void LayeredGrid::insert(const ProjectedScan& scan, int pass) {
     points_.push_back({point.point_m.cast<float>(), cell, static_cast<float>(point.height_m), time,
                        pass, point.height_class});
   }
-  // Seeing the ground in a cell says no tall obstacle stands there.
-  for (const auto& point : scan.points) {
-    if (point.height_class != HeightClass::kGround) continue;
-    LayeredCell& value = touch(cell_of(point.point_m.head<2>()));
-    if ((value.scan_flags & kObstacleHit) == 0) count_crossing(value);
-  }
-  const Eigen::Vector2d origin = scan.origin_m.head<2>();
-  const auto free_ray = [&](const Eigen::Vector2d& end, bool ends_in_hit) {
-    const Cell end_cell = cell_of(end);
-    traverse_ray(origin, end, options_.resolution_m, [&](const Cell& cell) {
-      if (ends_in_hit && cell == end_cell) return;
+  // A ray crossing a cell shows that no tall obstacle stands there only where it runs at
+  // obstacle height: a tilted ray soon passes under a table top, which it cannot disprove.
+  const Eigen::Vector3d& origin = scan.origin_m;
+  const double threshold_z = scan.ground_z_m + scan.obstacle_height_m;
+  const auto free_ray = [&](const Eigen::Vector3d& end, bool ends_in_hit) {
+    Eigen::Vector3d stop = end;
+    bool reaches_end = true;
+    if (end.z() < threshold_z) {
+      if (origin.z() <= threshold_z) return;
+      stop = origin + (origin.z() - threshold_z) / (origin.z() - end.z()) * (end - origin);
+      reaches_end = false;
+    }
+    const Cell end_cell = cell_of(end.head<2>());
+    traverse_ray(origin.head<2>(), stop.head<2>(), options_.resolution_m, [&](const Cell& cell) {
+      if (ends_in_hit && reaches_end && cell == end_cell) return;
       LayeredCell& value = touch(cell);
       if (value.scan_serial == serial_ &&
           (value.scan_flags & (kObstacleHit | kLowHit | kGroundHit)) != 0) {
@@ -177,8 +181,8 @@ void LayeredGrid::insert(const ProjectedScan& scan, int pass) {
       count_crossing(value);
     });
   };
-  for (const auto& point : scan.points) free_ray(point.point_m.head<2>(), true);
-  for (const auto& end : scan.free_ends_m) free_ray(end.head<2>(), false);
+  for (const auto& point : scan.points) free_ray(point.point_m, true);
+  for (const auto& end : scan.free_ends_m) free_ray(end, false);
 }
 
 }  // namespace laserslam

@@ -41,7 +41,7 @@ struct LayeredGridOptions {
 
 // Evidence held for one cell. Two parts, each stamped with the pass that produced it:
 //  - tall obstacles: scans that ended an obstacle-height beam here, and scans whose rays
-//    crossed the cell (or saw the ground in it) instead;
+//    crossed the cell at obstacle height instead (lower rays may pass under a table top);
 //  - surface: scans that saw a low object here, and scans that saw the ground here.
 // A level ray crossing a cell says nothing about low objects, so it refreshes only the first.
 struct LayeredCell {

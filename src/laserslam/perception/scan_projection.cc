@@ -45,6 +45,8 @@ ProjectedScan project_scan(const LaserScan& scan, double tilt_rad,
   result.tilt_rad = tilt_rad;
   result.origin_m = map_from_laser.translation();
   result.laser_height_m = result.origin_m.z() - ground_z_m;
+  result.ground_z_m = ground_z_m;
+  result.obstacle_height_m = result.laser_height_m - options.height.obstacle_margin_m;
   result.points.reserve(scan.size());
   const Eigen::Matrix3d rotation = map_from_laser.linear();
   for (std::size_t i = 0; i < scan.size(); ++i) {

@@ -44,7 +44,11 @@ struct ProjectedScan {
   double tilt_rad = 0.0;
   Eigen::Vector3d origin_m = Eigen::Vector3d::Zero();  // laser origin, map frame
   double laser_height_m = 0.0;                         // above the ground
-  std::vector<ProjectedPoint> points;                  // the hits
+  double ground_z_m = 0.0;                             // map z of the ground plane
+  // Height above the ground from which a point belongs to a tall obstacle (laser height less
+  // the obstacle margin): a ray tells about tall obstacles only where it runs at least this high.
+  double obstacle_height_m = 0.0;
+  std::vector<ProjectedPoint> points;  // the hits
   // No-return beams: where each would have met the ground, or its end at the clear distance
   // when it never does. Evidence of free space up to there, never a hit.
   std::vector<Eigen::Vector3d> free_ends_m;

@@ -95,13 +95,16 @@ struct Context {
                         options.projection);
   }
 
-  // The station's level-scan hits at obstacle height, on the plane.
-  std::vector<Eigen::Vector2d> level_points(const LawnStation& station) const {
-    std::vector<Eigen::Vector2d> points;
+  // The station's level-scan hits at obstacle height, on the plane, with the laser position.
+  SensedPoints level_points(const LawnStation& station) const {
+    SensedPoints points;
     for (std::size_t i = station.first_scan; i < station.end_scan; ++i) {
       if (!is_level(input.scans[i], options.stations)) continue;
-      for (const auto& p : project(i).points) {
-        if (p.height_class == HeightClass::kObstacle) points.push_back(p.point_m.head<2>());
+      const ProjectedScan projected = project(i);
+      for (const auto& p : projected.points) {
+        if (p.height_class != HeightClass::kObstacle) continue;
+        points.points.push_back(p.point_m.head<2>());
+        points.sensors.push_back(projected.origin_m.head<2>());
       }
     }
     return points;
@@ -110,23 +113,46 @@ struct Context {
 
 void refine_stations(Context& context, std::vector<LawnStation>& stations) {
   const SimpleScanMatcher matcher(context.options.matcher);
-  std::vector<std::vector<Eigen::Vector2d>> points(stations.size());
-  for (std::size_t s = 0; s < stations.size(); ++s) points[s] = context.level_points(stations[s]);
+  std::vector<SensedPoints> points(stations.size());
+  std::vector<Pose2> original;
+  for (std::size_t s = 0; s < stations.size(); ++s) {
+    points[s] = context.level_points(stations[s]);
+    original.push_back(planar_pose(stations[s].map_from_body));
+  }
   for (int round = 0; round < context.options.refine_rounds; ++round) {
     for (std::size_t s = 0; s < stations.size(); ++s) {
-      if (points[s].empty()) continue;
+      if (points[s].points.empty()) continue;
       // First round: each station against the ones before it; later rounds: against all others.
       const Eigen::Vector2d about = stations[s].map_from_body.translation().head<2>();
-      std::vector<Eigen::Vector2d> reference;
+      SensedPoints reference;
       for (std::size_t k = 0; k < stations.size(); ++k) {
         if (k == s || (round == 0 && k > s)) continue;
-        for (const auto& p : points[k]) reference.push_back(p - about);
+        for (std::size_t i = 0; i < points[k].points.size(); ++i) {
+          reference.points.push_back(points[k].points[i] - about);
+          reference.sensors.push_back(points[k].sensors[i] - about);
+        }
       }
-      if (reference.empty()) continue;
-      std::vector<Eigen::Vector2d> local;
-      local.reserve(points[s].size());
-      for (const auto& p : points[s]) local.push_back(p - about);
-      const ScanMatch match = matcher.match(reference, local);
+      if (reference.points.empty()) continue;
+      SensedPoints local;
+      for (std::size_t i = 0; i < points[s].points.size(); ++i) {
+        local.points.push_back(points[s].points[i] - about);
+        local.sensors.push_back(points[s].sensors[i] - about);
+      }
+      // The prior refers to the station's GPS pose, also in later rounds: its mean undoes the
+      // corrections applied so far.
+      const Pose2 now = planar_pose(stations[s].map_from_body);
+      MatchPrior prior{Pose2(original[s].translation() - now.translation(),
+                             normalize_angle(original[s].theta() - now.theta())),
+                       context.options.matcher.prior_sigma_m,
+                       context.options.matcher.prior_sigma_rad};
+      if (context.options.stations.average_pose) {
+        const auto& o = context.options;
+        prior.sigma_m =
+            std::max(o.refine_min_prior_sigma_m, std::sqrt(2.0) * stations[s].position_sigma_m);
+        prior.sigma_rad =
+            std::max(o.refine_min_prior_sigma_rad, std::sqrt(2.0) * stations[s].yaw_sigma_rad);
+      }
+      const ScanMatch match = matcher.match(reference, local, prior);
       if (!match.accepted) continue;
       const Eigen::Isometry3d correction = planar_correction(match.correction, about);
       for (std::size_t i = stations[s].first_scan; i < stations[s].end_scan; ++i) {
@@ -134,7 +160,11 @@ void refine_stations(Context& context, std::vector<LawnStation>& stations) {
       }
       stations[s].map_from_body = correction * stations[s].map_from_body;
       stations[s].refined = true;
-      for (auto& p : points[s]) p = (correction * Eigen::Vector3d(p.x(), p.y(), 0.0)).head<2>();
+      const auto move = [&](Eigen::Vector2d& p) {
+        p = (correction * Eigen::Vector3d(p.x(), p.y(), 0.0)).head<2>();
+      };
+      for (auto& p : points[s].points) move(p);
+      for (auto& p : points[s].sensors) move(p);
     }
   }
 }
@@ -172,6 +202,8 @@ void LawnJobOptions::validate() const {
   validate_nested(poses, "poses");
   validate_nested(stations, "stations");
   require_in_range(refine_rounds, 1, 20, "refine_rounds");
+  require_positive(refine_min_prior_sigma_m, "refine_min_prior_sigma_m");
+  require_positive(refine_min_prior_sigma_rad, "refine_min_prior_sigma_rad");
   validate_nested(matcher, "matcher");
   validate_nested(projection, "projection");
   validate_nested(layers, "layers");
@@ -208,6 +240,8 @@ LawnJobResult run_lawn_job(const LawnInput& input, const LawnJobOptions& options
       const BodyPoseQuery mean = poses.mean_body_pose(
           first.scan.timestamp_s, input.scans[station.end_scan - 1].scan.timestamp_s);
       if (!mean.map_from_body) fail_scan(first, "has no pose: " + mean.problem);
+      station.position_sigma_m = mean.position_sigma_m;
+      station.yaw_sigma_rad = mean.yaw_sigma_rad;
       for (std::size_t i = station.first_scan; i < station.end_scan; ++i) {
         context.scan_poses[i] = *mean.map_from_body;
       }

@@ -52,9 +52,14 @@ struct LawnJobOptions {
   // scans (2D mapping with 3D perception).
   bool use_tilted_scans = true;
   // Correct each station's GPS pose by matching its level scan against the level scans of the
-  // other stations (SimpleScanMatcher), in `refine_rounds` sweeps.
+  // other stations (SimpleScanMatcher), in `refine_rounds` sweeps. With averaged station poses
+  // the prior on each correction is the standard error of the station's mean pose (from the
+  // scatter of its fixes and headings, times √2 for the other stations' own error), at least
+  // refine_min_prior_sigma_m / _rad; otherwise matcher.prior_sigma_m / _rad.
   bool refine_with_level_scans = false;
   int refine_rounds = 2;
+  double refine_min_prior_sigma_m = 0.005;
+  double refine_min_prior_sigma_rad = 0.001;
   SimpleScanMatcherOptions matcher;
   ScanProjectionOptions projection;
   LayeredGridOptions layers;
@@ -71,6 +76,8 @@ struct LawnJobOptions {
     v("use_tilted_scans", use_tilted_scans);
     v("refine_with_level_scans", refine_with_level_scans);
     v("refine_rounds", refine_rounds);
+    v("refine_min_prior_sigma_m", refine_min_prior_sigma_m);
+    v("refine_min_prior_sigma_rad", refine_min_prior_sigma_rad);
     v("matcher", matcher);
     v("projection", projection);
     v("layers", layers);
@@ -86,6 +93,9 @@ struct LawnStation {
   std::size_t end_scan = 0;
   int pass = 0;
   Eigen::Isometry3d map_from_body = Eigen::Isometry3d::Identity();
+  // Standard errors of the averaged pose (0: not averaged).
+  double position_sigma_m = 0.0;
+  double yaw_sigma_rad = 0.0;
   bool refined = false;  // the level-scan match was accepted
   // What the refinement changed: map-frame shift of the body origin and turn.
   Pose2 correction;
@@ -96,8 +106,8 @@ struct LawnJobResult {
   KnownPoseMapper level_map;
   std::vector<LawnObject> objects;
   std::vector<LawnStation> stations;
-  Trajectory trajectory;    // body poses of the stations on the plane
-  GeodeticPosition origin;  // of the map frame (east-north-up)
+  Trajectory trajectory;  // body poses of the stations on the plane
+  GeodeticPoint origin;   // of the map frame (east-north-up)
   Metrics metrics;
 };
 
