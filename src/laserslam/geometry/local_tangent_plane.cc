@@ -1,90 +1,72 @@
 #include "laserslam/geometry/local_tangent_plane.h"
 
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 #include "laserslam/geometry/angle.h"
 
 namespace laserslam {
 namespace {
 
-constexpr double kA = kWgs84SemiMajorAxisM;
-constexpr double kF = kWgs84Flattening;
-constexpr double kE2 = kF * (2.0 - kF);  // first eccentricity squared
-constexpr double kB = kA * (1.0 - kF);   // semi-minor axis
+// WGS84 defining constants.
+constexpr double kSemiMajorAxisM = 6378137.0;
+constexpr double kFlattening = 1.0 / 298.257223563;
+constexpr double kEccentricitySquared = kFlattening * (2.0 - kFlattening);
+
+double prime_vertical_radius(double sin_latitude) {
+  return kSemiMajorAxisM / std::sqrt(1.0 - kEccentricitySquared * sin_latitude * sin_latitude);
+}
 
 }  // namespace
 
-Eigen::Vector3d geodetic_to_ecef(const GeodeticPoint& position) {
-  const double lat = deg_to_rad(position.latitude_deg);
-  const double lon = deg_to_rad(position.longitude_deg);
-  const double sin_lat = std::sin(lat);
-  // Prime vertical radius of curvature N(φ) = a / sqrt(1 - e² sin²φ).
-  const double n = kA / std::sqrt(1.0 - kE2 * sin_lat * sin_lat);
-  const double h = position.altitude_m;
-  return {(n + h) * std::cos(lat) * std::cos(lon), (n + h) * std::cos(lat) * std::sin(lon),
-          (n * (1.0 - kE2) + h) * sin_lat};
+Eigen::Vector3d geodetic_to_ecef(const GeodeticPoint& point) {
+  const double latitude = deg_to_rad(point.latitude_deg);
+  const double longitude = deg_to_rad(point.longitude_deg);
+  const double n = prime_vertical_radius(std::sin(latitude));
+  const double horizontal = (n + point.altitude_m) * std::cos(latitude);
+  return {horizontal * std::cos(longitude), horizontal * std::sin(longitude),
+          (n * (1.0 - kEccentricitySquared) + point.altitude_m) * std::sin(latitude)};
 }
 
 GeodeticPoint ecef_to_geodetic(const Eigen::Vector3d& ecef_m) {
-  const double x = ecef_m.x();
-  const double y = ecef_m.y();
-  const double z = ecef_m.z();
-  const double p = std::hypot(x, y);
-  GeodeticPoint result;
-  result.longitude_deg = rad_to_deg(std::atan2(y, x));
-  if (p < 1e-9) {  // on the polar axis
-    result.latitude_deg = z >= 0.0 ? 90.0 : -90.0;
-    result.altitude_m = std::abs(z) - kB;
-    return result;
-  }
-  // Fixed-point iteration of tan φ = (z + e² N sin φ) / p; converges in a handful of steps for
-  // any point near the surface (Bowring's start value tan φ₀ = z / (p (1 - e²))).
-  double lat = std::atan2(z, p * (1.0 - kE2));
-  double n = kA;
-  for (int iteration = 0; iteration < 10; ++iteration) {
-    const double sin_lat = std::sin(lat);
-    n = kA / std::sqrt(1.0 - kE2 * sin_lat * sin_lat);
-    const double next = std::atan2(z + kE2 * n * sin_lat, p);
-    const bool converged = std::abs(next - lat) < 1e-14;
-    lat = next;
+  // Fixed-point iteration on latitude (Heiskanen & Moritz); converges to 1e-12 rad within a few
+  // rounds for any point near the Earth's surface.
+  const double p = std::hypot(ecef_m.x(), ecef_m.y());
+  double latitude = std::atan2(ecef_m.z(), p * (1.0 - kEccentricitySquared));
+  double altitude = 0.0;
+  for (int i = 0; i < 10; ++i) {
+    const double sin_latitude = std::sin(latitude);
+    const double n = prime_vertical_radius(sin_latitude);
+    altitude = p / std::cos(latitude) - n;
+    const double next =
+        std::atan2(ecef_m.z(), p * (1.0 - kEccentricitySquared * n / (n + altitude)));
+    const bool converged = std::abs(next - latitude) < 1e-14;
+    latitude = next;
     if (converged) break;
   }
-  const double sin_lat = std::sin(lat);
-  n = kA / std::sqrt(1.0 - kE2 * sin_lat * sin_lat);
-  result.latitude_deg = rad_to_deg(lat);
-  // h from the component along the normal, well conditioned at every latitude.
-  result.altitude_m =
-      p * std::cos(lat) + z * sin_lat - kA * std::sqrt(1.0 - kE2 * sin_lat * sin_lat);
-  return result;
+  const double n = prime_vertical_radius(std::sin(latitude));
+  altitude = p / std::cos(latitude) - n;
+  return {rad_to_deg(latitude), rad_to_deg(std::atan2(ecef_m.y(), ecef_m.x())), altitude};
 }
 
-LocalTangentPlane::LocalTangentPlane(const GeodeticPoint& origin) : origin_(origin) {
-  if (!(std::abs(origin.latitude_deg) <= 90.0) || !(std::abs(origin.longitude_deg) <= 180.0) ||
-      !std::isfinite(origin.altitude_m)) {
-    throw std::invalid_argument("local tangent plane origin off the globe: latitude " +
-                                std::to_string(origin.latitude_deg) + ", longitude " +
-                                std::to_string(origin.longitude_deg));
-  }
-  origin_ecef_m_ = geodetic_to_ecef(origin);
-  const double lat = deg_to_rad(origin.latitude_deg);
-  const double lon = deg_to_rad(origin.longitude_deg);
-  const double sl = std::sin(lat);
-  const double cl = std::cos(lat);
-  const double so = std::sin(lon);
-  const double co = std::cos(lon);
-  enu_from_ecef_ << -so, co, 0.0,  //
-      -sl * co, -sl * so, cl,      //
+LocalTangentPlane::LocalTangentPlane(const GeodeticPoint& origin)
+    : origin_(origin), origin_ecef_m_(geodetic_to_ecef(origin)) {
+  const double latitude = deg_to_rad(origin.latitude_deg);
+  const double longitude = deg_to_rad(origin.longitude_deg);
+  const double sl = std::sin(latitude);
+  const double cl = std::cos(latitude);
+  const double so = std::sin(longitude);
+  const double co = std::cos(longitude);
+  ecef_to_enu_ << -so, co, 0.0,  //
+      -sl * co, -sl * so, cl,    //
       cl * co, cl * so, sl;
 }
 
-Eigen::Vector3d LocalTangentPlane::to_enu(const GeodeticPoint& position) const {
-  return enu_from_ecef_ * (geodetic_to_ecef(position) - origin_ecef_m_);
+Eigen::Vector3d LocalTangentPlane::to_enu(const GeodeticPoint& point) const {
+  return ecef_to_enu_ * (geodetic_to_ecef(point) - origin_ecef_m_);
 }
 
 GeodeticPoint LocalTangentPlane::to_geodetic(const Eigen::Vector3d& enu_m) const {
-  return ecef_to_geodetic(origin_ecef_m_ + enu_from_ecef_.transpose() * enu_m);
+  return ecef_to_geodetic(origin_ecef_m_ + ecef_to_enu_.transpose() * enu_m);
 }
 
 }  // namespace laserslam
