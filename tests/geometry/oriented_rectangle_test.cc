@@ -31,7 +31,7 @@ TEST(ConvexHull, SquareWithInteriorAndCollinearPoints) {
                                                {0.5, 0.5}, {0.2, 0.7}, {1, 0.5}, {0, 0}};
   const Polygon2 hull = convex_hull(points);
   ASSERT_EQ(hull.size(), 4U);                   // collinear and repeated points dropped
-  EXPECT_NEAR(polygon_area(hull), 1.0, 1e-12);  // counter-clockwise: positive
+  EXPECT_NEAR(signed_polygon_area(hull), 1.0, 1e-12);  // counter-clockwise: positive
 }
 
 TEST(ConvexHull, DegenerateInputs) {

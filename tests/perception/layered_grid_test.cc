@@ -22,7 +22,7 @@ ProjectedScan scan_of(std::vector<ProjectedPoint> points, double t) {
   scan.timestamp_s = t;
   scan.origin_m = {0.0, 0.0, kLaserHeight};
   scan.laser_height_m = kLaserHeight;
-  scan.obstacle_height_m = kLaserHeight - HeightClassOptions{}.obstacle_margin_m;
+  scan.crossing_height_m = kLaserHeight - HeightClassOptions{}.crossing_margin_m;
   scan.points = std::move(points);
   return scan;
 }
@@ -103,17 +103,28 @@ TEST(LayeredGrid, LevelRaysDoNotEraseLowObjectsTheyPassAbove) {
   EXPECT_EQ(grid.layer(grid.cell_of({6.0, 0.0})), LawnLayer::kObstacle);
 }
 
-TEST(LayeredGrid, RaysPassingUnderATableTopDoNotEraseIt) {
+TEST(LayeredGrid, OnlyLevelScansCountRaysAgainstTallObstacles) {
   LayeredGrid grid;
-  // Two level scans hit the table's edge at (2, 0); six tilted ones pass under it to the ground
-  // at 3 m: below obstacle height from 0.5 m on, they say nothing about the table.
+  // Two level scans hit a table's edge at (2, 0); six tilted ones pass under it to the ground
+  // at 3 m: they say nothing about the table top.
   for (int k = 0; k < 2; ++k) grid.insert(scan_of({point(2.0, 0.0, 0.5)}, k), 0);
-  for (int k = 0; k < 6; ++k) grid.insert(scan_of({point(3.0, 0.0, 0.0)}, 10.0 + k), 0);
+  for (int k = 0; k < 6; ++k) {
+    ProjectedScan tilted = scan_of({point(3.0, 0.0, 0.0)}, 10.0 + k);
+    tilted.tilt_rad = 0.1 * (k + 1);
+    grid.insert(tilted, 0);
+  }
   EXPECT_EQ(grid.layer(grid.cell_of({2.0, 0.0})), LawnLayer::kObstacle);
   EXPECT_EQ(grid.layer(grid.cell_of({3.0, 0.0})), LawnLayer::kFree);  // ground seen
-  // The first 0.6 m of those rays ran above 0.4 m: crossings there.
-  EXPECT_GE(grid.find(grid.cell_of({0.3, 0.0}))->crossings, 6);
-  EXPECT_EQ(grid.find(grid.cell_of({1.5, 0.0}))->crossings, 2);
+  EXPECT_EQ(grid.find(grid.cell_of({1.5, 0.0}))->crossings, 2);       // the level rays only
+}
+
+TEST(LayeredGrid, LevelRaysCountOnlyWhileNearTheLasersHeight) {
+  LayeredGrid grid;
+  // A pitched platform: a "level" ray running down to the ground at 5 m stays within 1 cm of
+  // the laser's height for its first 10 cm only.
+  grid.insert(scan_of({point(5.0, 0.0, 0.0)}, 0.0), 0);
+  EXPECT_EQ(grid.find(grid.cell_of({0.02, 0.0}))->crossings, 1);
+  EXPECT_EQ(grid.find(grid.cell_of({2.0, 0.0})), nullptr);
 }
 
 TEST(LayeredGrid, OlderPassArrivingLateIsIgnored) {

@@ -33,7 +33,7 @@ Polygon2 convex_hull(std::vector<Eigen::Vector2d> points) {
   return hull;
 }
 
-double polygon_area(const Polygon2& polygon) {
+double signed_polygon_area(const Polygon2& polygon) {
   double twice = 0.0;
   for (std::size_t i = 0; i < polygon.size(); ++i) {
     const auto& a = polygon[i];

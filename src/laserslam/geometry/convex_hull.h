@@ -12,6 +12,6 @@ using Polygon2 = std::vector<Eigen::Vector2d>;
 Polygon2 convex_hull(std::vector<Eigen::Vector2d> points);
 
 // Signed area (positive for counter-clockwise vertices), shoelace formula.
-double polygon_area(const Polygon2& polygon);
+double signed_polygon_area(const Polygon2& polygon);
 
 }  // namespace laserslam

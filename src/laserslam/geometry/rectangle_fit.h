@@ -17,7 +17,7 @@ struct RectangleFitOptions {
   double gate_sigmas = 3.0;
   int iterations = 6;
   // A side needs this many points to be fitted; otherwise it is placed at the outermost point.
-  std::size_t min_side_points = 8;
+  std::size_t min_side_points = 3;
 };
 
 // Which sides of the fitted rectangle carried points. Sides: 0 at +length/2, 1 at +width/2,

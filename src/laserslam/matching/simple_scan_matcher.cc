@@ -105,22 +105,32 @@ class PointIndex {
 
 // Unit normals of line-like neighbourhoods (PCA), turned towards the sensor that saw the point;
 // zero where the neighbourhood is a blob or too sparse.
-std::vector<Eigen::Vector2d> oriented_normals(const SensedPoints& set, double radius) {
-  const PointIndex index(set.points, radius);
+std::vector<Eigen::Vector2d> oriented_normals(const SensedPoints& set, double radius,
+                                              double max_radius) {
+  // Neighbourhood: the points within `radius` when there are enough, else the nearest ones up
+  // to `max_radius` (a far wall's points lie farther apart than a near one's).
+  constexpr std::size_t kNeighbours = 8;
+  const PointIndex index(set.points, max_radius);
   std::vector<Eigen::Vector2d> normals(set.points.size(), Eigen::Vector2d::Zero());
-  std::vector<std::size_t> near;
+  std::vector<std::pair<double, std::size_t>> near;
   for (std::size_t i = 0; i < set.points.size(); ++i) {
     near.clear();
     index.for_neighbours(set.points[i], [&](std::size_t j) {
-      if ((set.points[j] - set.points[i]).squaredNorm() <= radius * radius) near.push_back(j);
+      const double d2 = (set.points[j] - set.points[i]).squaredNorm();
+      if (d2 <= max_radius * max_radius) near.emplace_back(d2, j);
     });
-    if (near.size() < 4) continue;
+    std::sort(near.begin(), near.end());
+    std::size_t used = 0;
+    while (used < near.size() && near[used].first <= radius * radius) ++used;
+    if (used < kNeighbours) used = std::min(kNeighbours, near.size());
+    if (used < 5) continue;
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-    for (const std::size_t j : near) mean += set.points[j];
-    mean /= static_cast<double>(near.size());
+    for (std::size_t k = 0; k < used; ++k) mean += set.points[near[k].second];
+    mean /= static_cast<double>(used);
     Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
-    for (const std::size_t j : near) {
-      scatter += (set.points[j] - mean) * (set.points[j] - mean).transpose();
+    for (std::size_t k = 0; k < used; ++k) {
+      const Eigen::Vector2d d = set.points[near[k].second] - mean;
+      scatter += d * d.transpose();
     }
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(scatter);
     if (solver.eigenvalues()(0) >= 0.1 * solver.eigenvalues()(1)) continue;
@@ -155,6 +165,9 @@ void SimpleScanMatcherOptions::validate() const {
   require_positive(prior_sigma_rad, "prior_sigma_rad");
   require_positive(icp_gate_m, "icp_gate_m");
   require_positive(normal_radius_m, "normal_radius_m");
+  require_non_negative(blob_radius_m, "blob_radius_m");
+  require(max_normal_radius_m >= normal_radius_m, "max_normal_radius_m",
+          "must be >= normal_radius_m");
   require_in_range(min_normal_cosine, -1.0, 1.0, "min_normal_cosine");
   require_positive(range_noise_m, "range_noise_m");
   require_in_range(icp_iterations, 0, 1000, "icp_iterations");
@@ -177,26 +190,42 @@ ScanMatch SimpleScanMatcher::match(const SensedPoints& map, const SensedPoints& 
     o.search_angle_rad = std::min(o.search_angle_rad, 3.0 * prior->sigma_rad);
     mean = {prior->mean.x(), prior->mean.y(), prior->mean.theta()};
   }
-  const std::vector<Eigen::Vector2d> map_normals = oriented_normals(map, o.normal_radius_m);
-  const std::vector<Eigen::Vector2d> scan_normals = oriented_normals(scan, o.normal_radius_m);
+  const std::vector<Eigen::Vector2d> map_normals =
+      oriented_normals(map, o.normal_radius_m, o.max_normal_radius_m);
+  const std::vector<Eigen::Vector2d> scan_normals =
+      oriented_normals(scan, o.normal_radius_m, o.max_normal_radius_m);
+  // Blobs (posts, trunks) stand for their centre: each point moved on along its beam by the
+  // blob radius, so that views from different sides meet.
+  const auto centred = [&](const SensedPoints& set, const std::vector<Eigen::Vector2d>& normals) {
+    std::vector<Eigen::Vector2d> points = set.points;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Eigen::Vector2d ray = set.points[i] - set.sensors[i];
+      if (normals[i].squaredNorm() < 0.5 && ray.norm() > 1e-9) {
+        points[i] += o.blob_radius_m / ray.norm() * ray;
+      }
+    }
+    return points;
+  };
+  const std::vector<Eigen::Vector2d> map_points = centred(map, map_normals);
+  const std::vector<Eigen::Vector2d> scan_points = centred(scan, scan_normals);
 
   // Coarse: exhaustive search of the window on a decimated scan, each point scored in the field
   // of the map points whose normals face its way (blobs in the field of blobs).
-  Eigen::Vector2d low = map.points.front();
-  Eigen::Vector2d high = map.points.front();
-  for (const auto& p : map.points) {
+  Eigen::Vector2d low = map_points.front();
+  Eigen::Vector2d high = map_points.front();
+  for (const auto& p : map_points) {
     low = low.cwiseMin(p);
     high = high.cwiseMax(p);
   }
   std::array<std::vector<Eigen::Vector2d>, kBins + 1> binned;  // the last: blobs
-  for (std::size_t i = 0; i < map.points.size(); ++i) {
+  for (std::size_t i = 0; i < map_points.size(); ++i) {
     if (map_normals[i].squaredNorm() < 0.5) {
-      binned[kBins].push_back(map.points[i]);
+      binned[kBins].push_back(map_points[i]);
       continue;
     }
     const int b = bin_of(map_normals[i]);
     for (const int d : {-1, 0, 1}) {
-      binned[static_cast<std::size_t>((b + d + kBins) % kBins)].push_back(map.points[i]);
+      binned[static_cast<std::size_t>((b + d + kBins) % kBins)].push_back(map_points[i]);
     }
   }
   std::vector<LikelihoodField> fields;
@@ -204,8 +233,8 @@ ScanMatch SimpleScanMatcher::match(const SensedPoints& map, const SensedPoints& 
   for (const auto& points : binned) fields.emplace_back(points, o.field_sigma_m, low, high);
 
   std::vector<std::size_t> coarse;
-  const std::size_t stride = std::max<std::size_t>(1, scan.points.size() / kCoarsePoints);
-  for (std::size_t i = 0; i < scan.points.size(); i += stride) {
+  const std::size_t stride = std::max<std::size_t>(1, scan_points.size() / kCoarsePoints);
+  for (std::size_t i = 0; i < scan_points.size(); i += stride) {
     if (o.match_blobs || scan_normals[i].squaredNorm() > 0.5) coarse.push_back(i);
   }
   const int steps_xy = static_cast<int>(std::floor(o.search_radius_m / o.coarse_step_m + 1e-9));
@@ -220,7 +249,7 @@ ScanMatch SimpleScanMatcher::match(const SensedPoints& map, const SensedPoints& 
     const Eigen::Rotation2Dd rotation(angle);
     for (std::size_t k = 0; k < coarse.size(); ++k) {
       const std::size_t i = coarse[k];
-      rotated[k] = rotation * scan.points[i];
+      rotated[k] = rotation * scan_points[i];
       const bool blob = scan_normals[i].squaredNorm() < 0.5;
       field_of[k] =
           &fields[blob ? kBins : static_cast<std::size_t>(bin_of(rotation * scan_normals[i]))];
@@ -247,7 +276,7 @@ ScanMatch SimpleScanMatcher::match(const SensedPoints& map, const SensedPoints& 
 
   // Fine: Gauss-Newton PL-ICP from the coarse optimum, with the same Gaussian prior; a scan
   // point corresponds to the nearest map point within the gate whose normal is compatible.
-  const PointIndex index(map.points, o.icp_gate_m);
+  const PointIndex index(map_points, o.icp_gate_m);
   Eigen::Vector3d x = best;
   const double w_data = 1.0 / (o.range_noise_m * o.range_noise_m);
   const Eigen::Vector3d w_prior(1.0 / (o.prior_sigma_m * o.prior_sigma_m),
@@ -257,18 +286,18 @@ ScanMatch SimpleScanMatcher::match(const SensedPoints& map, const SensedPoints& 
   double squares = 0.0;
   for (int iteration = 0; iteration <= o.icp_iterations; ++iteration) {
     const Eigen::Rotation2Dd rotation(x.z());
-    Eigen::Matrix3d h = w_prior.asDiagonal();
+    Eigen::Matrix3d h = Eigen::Matrix3d::Zero();  // data term; the prior is added below
     Eigen::Vector3d g = w_prior.cwiseProduct(x - mean);
     matched = 0;
     squares = 0.0;
-    for (std::size_t i = 0; i < scan.points.size(); ++i) {
-      const Eigen::Vector2d rp = rotation * scan.points[i];
+    for (std::size_t i = 0; i < scan_points.size(); ++i) {
+      const Eigen::Vector2d rp = rotation * scan_points[i];
       const Eigen::Vector2d q = rp + x.head<2>();
       const Eigen::Vector2d n_scan = rotation * scan_normals[i];
       std::ptrdiff_t j_best = -1;
       double best_d2 = o.icp_gate_m * o.icp_gate_m;
       index.for_neighbours(q, [&](std::size_t j) {
-        const double d2 = (map.points[j] - q).squaredNorm();
+        const double d2 = (map_points[j] - q).squaredNorm();
         if (d2 > best_d2) return;
         const Eigen::Vector2d& n_map = map_normals[j];
         const bool map_blob = n_map.squaredNorm() < 0.5;
@@ -283,7 +312,7 @@ ScanMatch SimpleScanMatcher::match(const SensedPoints& map, const SensedPoints& 
       if (j_best < 0) continue;
       ++matched;
       const auto j = static_cast<std::size_t>(j_best);
-      const Eigen::Vector2d d = q - map.points[j];
+      const Eigen::Vector2d d = q - map_points[j];
       const auto add = [&](const Eigen::Vector2d& axis) {
         const Eigen::Vector3d jac(axis.x(), axis.y(), axis.dot(perp(rp)));
         const double r = axis.dot(d);
@@ -298,7 +327,9 @@ ScanMatch SimpleScanMatcher::match(const SensedPoints& map, const SensedPoints& 
         add(Eigen::Vector2d::UnitY());
       }
     }
+    result.information = h;
     if (iteration == o.icp_iterations) break;
+    h += Eigen::Matrix3d(w_prior.asDiagonal());
     const Eigen::Vector3d step = -h.ldlt().solve(g);
     const Eigen::Vector3d before = x;
     x += step;
@@ -314,8 +345,12 @@ ScanMatch SimpleScanMatcher::match(const SensedPoints& map, const SensedPoints& 
   result.rms_m = matched > 0 ? std::sqrt(squares / static_cast<double>(matched)) : 0.0;
   result.accepted = matched >= o.min_matched_points &&
                     static_cast<double>(matched) >=
-                        o.min_matched_fraction * static_cast<double>(scan.points.size());
-  if (result.accepted) result.correction = Pose2(x.x(), x.y(), x.z());
+                        o.min_matched_fraction * static_cast<double>(scan_points.size());
+  if (result.accepted) {
+    result.correction = Pose2(x.x(), x.y(), x.z());
+  } else {
+    result.information.setZero();
+  }
   return result;
 }
 

@@ -23,19 +23,22 @@ struct SimpleScanMatcherOptions {
   double prior_sigma_rad = 0.02;
   // Fine step: point-to-line ICP with this correspondence gate and range noise.
   double icp_gate_m = 0.10;
-  // Neighbourhood for the surface normals (PCA), and the least cosine between the oriented
-  // normals of two points that may correspond.
+  // Neighbourhood for the surface normals (PCA): the points within normal_radius_m, or the
+  // eight nearest within max_normal_radius_m where they are sparser; and the least cosine
+  // between the oriented normals of two points that may correspond.
   double normal_radius_m = 0.10;
+  double max_normal_radius_m = 0.40;
   double min_normal_cosine = 0.8;
-  // Points without a line-like neighbourhood (posts, corners) are matched point to point only
-  // when this is set: seen from different sides a post's points lie centimetres apart, which
-  // biases the match more than it helps.
-  bool match_blobs = false;
+  // Points without a line-like neighbourhood (posts, trunks, corners) are matched point to
+  // point when this is set, each moved on along its beam by blob_radius_m first: a post seen
+  // from different sides then meets at its centre instead of centimetres apart.
+  bool match_blobs = true;
+  double blob_radius_m = 0.05;
   double range_noise_m = 0.01;
   int icp_iterations = 20;
   // A match needs this many points within the gate, and this share of the scan's points.
   std::size_t min_matched_points = 30;
-  double min_matched_fraction = 0.3;
+  double min_matched_fraction = 0.2;
 
   template <typename Visitor>
   void visit(Visitor& v) {
@@ -48,8 +51,10 @@ struct SimpleScanMatcherOptions {
     v("prior_sigma_rad", prior_sigma_rad);
     v("icp_gate_m", icp_gate_m);
     v("normal_radius_m", normal_radius_m);
+    v("max_normal_radius_m", max_normal_radius_m);
     v("min_normal_cosine", min_normal_cosine);
     v("match_blobs", match_blobs);
+    v("blob_radius_m", blob_radius_m);
     v("range_noise_m", range_noise_m);
     v("icp_iterations", icp_iterations);
     v("min_matched_points", min_matched_points);
@@ -71,6 +76,10 @@ struct ScanMatch {
   std::size_t matched = 0;  // points within the gate at the end
   double rms_m = 0.0;       // their point-to-line residual
   bool accepted = false;    // enough points matched; otherwise correction is the identity
+  // Information (inverse covariance) of the correction from the matched points alone (no
+  // prior), (x, y, theta) about the frame's origin: near zero along directions the scene leaves
+  // open, such as along a single wall.
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
 };
 
 // A small scan-to-map matcher for 2D point sets (a stand-in until the SLAM matcher lands; kept in

@@ -107,6 +107,15 @@ LawnMapPicture render_lawn_map(const LayeredGrid& grid, const std::vector<LawnOb
     picture.image.draw_disc(p.x(), p.y(), 2.5, {40, 40, 200});
   }
   for (const auto& object : objects) {
+    // The region as the object claims it, over what the cells alone say (a bed's unseen top).
+    for (const Cell& cell : object.region) {
+      const int x = cell.x - picture.min_cell.x;
+      const int y = height - 1 - (cell.y - picture.min_cell.y);
+      if (grid.layer(cell) != LawnLayer::kObstacle)
+        picture.image.set(x, y, layer_color(object.layer));
+    }
+  }
+  for (const auto& object : objects) {
     const Rgb color = object.layer == LawnLayer::kLowObject ? Rgb{220, 30, 30} : Rgb{30, 110, 230};
     for (std::size_t i = 0; i < object.outline.size(); ++i) {
       line(object.outline[i], object.outline[(i + 1) % object.outline.size()], {120, 60, 160}, 1);

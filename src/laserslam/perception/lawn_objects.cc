@@ -1,6 +1,7 @@
 #include "laserslam/perception/lawn_objects.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
 
@@ -58,11 +59,51 @@ std::vector<char> dilate(const LayerRaster& raster, const std::vector<char>& mas
   return dilated;
 }
 
-// Labels (1..n) of the components of `cells` dilated by `radius` cells; 0 elsewhere.
+// Fills the holes of `mask` (4-connected regions of empty cells that do not reach the border)
+// of at most `max_cells` cells: the unseen top of a flower bed between the curves that the
+// tilted scans drew on it, the inside of a table's outline.
+void fill_holes(const LayerRaster& raster, std::vector<char>& mask, std::size_t max_cells) {
+  std::vector<int> visited(mask.size(), 0);
+  std::vector<std::size_t> region;
+  std::deque<std::pair<int, int>> queue;
+  for (int y = 0; y < raster.height; ++y) {
+    for (int x = 0; x < raster.width; ++x) {
+      const std::size_t start = raster.index(x, y);
+      if (mask[start] != 0 || visited[start] != 0) continue;
+      region.clear();
+      bool border = false;
+      visited[start] = 1;
+      queue.emplace_back(x, y);
+      while (!queue.empty()) {
+        const auto [cx, cy] = queue.front();
+        queue.pop_front();
+        region.push_back(raster.index(cx, cy));
+        if (cx == 0 || cy == 0 || cx == raster.width - 1 || cy == raster.height - 1) border = true;
+        const std::array<std::pair<int, int>, 4> steps = {{{1, 0}, {-1, 0}, {0, 1}, {0, -1}}};
+        for (const auto& [dx, dy] : steps) {
+          const int nx = cx + dx;
+          const int ny = cy + dy;
+          if (nx < 0 || ny < 0 || nx >= raster.width || ny >= raster.height) continue;
+          const std::size_t n = raster.index(nx, ny);
+          if (mask[n] != 0 || visited[n] != 0) continue;
+          visited[n] = 1;
+          queue.emplace_back(nx, ny);
+        }
+      }
+      if (!border && region.size() <= max_cells) {
+        for (const std::size_t i : region) mask[i] = 1;
+      }
+    }
+  }
+}
+
+// Labels (1..n) of the components of `cells` dilated by `radius` cells with small holes filled;
+// 0 elsewhere.
 std::vector<int> label_regions(const LayerRaster& raster, const std::vector<char>& cells,
-                               int radius, int& count) {
+                               int radius, std::size_t max_hole_cells, int& count) {
   const std::size_t size = raster.layers.size();
-  const std::vector<char> dilated = dilate(raster, cells, radius);
+  std::vector<char> dilated = dilate(raster, cells, radius);
+  fill_holes(raster, dilated, max_hole_cells);
   std::vector<int> labels(size, 0);
   count = 0;
   std::deque<std::pair<int, int>> queue;
@@ -102,8 +143,10 @@ double percentile(std::vector<double> values, double fraction) {
 }
 
 struct Gathered {
+  std::vector<Cell> region;
   std::vector<Eigen::Vector2d> points;
   std::vector<double> heights;
+  std::vector<char> level;  // from a level scan
   std::size_t cells = 0;
   double last_seen_s = 0.0;
 };
@@ -113,16 +156,26 @@ LawnObject make_object(const Gathered& gathered, LawnLayer layer,
   LawnObject object;
   object.layer = layer;
   object.cells = gathered.cells;
+  object.region = gathered.region;
   object.points = gathered.points.size();
   object.last_seen_s = gathered.last_seen_s;
   object.height_m = percentile(gathered.heights, 0.95);
   object.outline = convex_hull(gathered.points);
   object.min_area_rectangle = min_area_rectangle(object.outline);
-  // Face points trace the outline; points on the top face lie inside it and would pull the
-  // fitted sides inwards. An object seen at one height only (a level scan) is all outline.
+  // A tall obstacle's outline is where the level scans meet it (the classic 2D outline at the
+  // laser's height; tilted scans may reach under an overhang, e.g. to a table's legs). A low
+  // object's outline is traced by the points on its vertical faces; those on its top face lie
+  // inside and would pull the fitted sides inwards. An object seen at one height only is all
+  // outline.
   const double low = percentile(gathered.heights, 0.05);
   std::vector<Eigen::Vector2d> outline_points;
-  if (object.height_m - low < 2.0 * options.top_margin_m) {
+  std::vector<Eigen::Vector2d> level_points;
+  for (std::size_t i = 0; i < gathered.points.size(); ++i) {
+    if (gathered.level[i] != 0) level_points.push_back(gathered.points[i]);
+  }
+  if (layer == LawnLayer::kObstacle && level_points.size() >= options.min_points) {
+    outline_points = std::move(level_points);
+  } else if (object.height_m - low < 2.0 * options.top_margin_m) {
     outline_points = gathered.points;
   } else {
     for (std::size_t i = 0; i < gathered.points.size(); ++i) {
@@ -140,8 +193,10 @@ LawnObject make_object(const Gathered& gathered, LawnLayer layer,
 
 void ObjectExtractionOptions::validate() const {
   require_in_range(link_distance_m, 0.0, 10.0, "link_distance_m");
+  require_in_range(max_hole_area_m2, 0.0, 1e4, "max_hole_area_m2");
   require_in_range(obstacle_clearance_m, 0.0, 10.0, "obstacle_clearance_m");
   require_non_negative(top_margin_m, "top_margin_m");
+  require_in_range(level_tilt_rad, 0.0, 0.5, "level_tilt_rad");
   require_positive(fit.initial_gate_m, "fit_initial_gate_m");
   require_positive(fit.min_gate_m, "fit_min_gate_m");
   require_positive(fit.min_side_points, "fit_min_side_points");
@@ -180,7 +235,9 @@ std::vector<LawnObject> extract_objects(const LayeredGrid& grid,
                                          near_obstacle[i] == 0);
     }
     int count = 0;
-    const std::vector<int> labels = label_regions(raster, cells, radius, count);
+    const auto max_hole_cells = static_cast<std::size_t>(
+        options.max_hole_area_m2 / (grid.resolution_m() * grid.resolution_m()));
+    const std::vector<int> labels = label_regions(raster, cells, radius, max_hole_cells, count);
     std::vector<Gathered> gathered(static_cast<std::size_t>(count));
     for (int y = 0; y < raster.height; ++y) {
       for (int x = 0; x < raster.width; ++x) {
@@ -206,6 +263,7 @@ std::vector<LawnObject> extract_objects(const LayeredGrid& grid,
       Gathered& g = gathered[static_cast<std::size_t>(labels[i] - 1)];
       g.points.emplace_back(point.point_m.x(), point.point_m.y());
       g.heights.push_back(point.height_m);
+      g.level.push_back(std::abs(point.tilt_rad) <= options.level_tilt_rad ? 1 : 0);
       g.last_seen_s = std::max(g.last_seen_s, static_cast<double>(point.timestamp_s));
     }
     std::vector<LawnObject> found;

@@ -14,6 +14,9 @@ struct ObjectExtractionOptions {
   // Cells of one layer closer than this belong to one object: tilted scans cross a low object
   // along a few curves, so its cells come in strips with unseen cells between them.
   double link_distance_m = 0.3;
+  // Holes up to this area inside a region belong to it (the unseen top of a flower bed between
+  // the tilted scans' curves); larger ones are open ground (a lawn fenced by a hedge).
+  double max_hole_area_m2 = 8.0;
   std::size_t min_points = 20;  // smaller regions are noise, not objects
   // Low-object evidence this close to a cell hit at obstacle height belongs to that obstacle:
   // the legs under a table top, the foot of a hedge or a post seen by a tilted scan.
@@ -21,14 +24,18 @@ struct ObjectExtractionOptions {
   // Points within this of an object's top (its 95th height percentile) lie on its top face,
   // inside the outline; the others lie on its vertical faces and trace the outline.
   double top_margin_m = 0.03;
+  // Scans tilted at most this much are level scans (their hits trace a tall obstacle's outline).
+  double level_tilt_rad = 0.01;
   RectangleFitOptions fit;
 
   template <typename Visitor>
   void visit(Visitor& v) {
     v("link_distance_m", link_distance_m);
+    v("max_hole_area_m2", max_hole_area_m2);
     v("min_points", min_points);
     v("obstacle_clearance_m", obstacle_clearance_m);
     v("top_margin_m", top_margin_m);
+    v("level_tilt_rad", level_tilt_rad);
     v("fit_initial_gate_m", fit.initial_gate_m);
     v("fit_min_gate_m", fit.min_gate_m);
     v("fit_min_side_points", fit.min_side_points);
@@ -41,6 +48,7 @@ struct LawnObject {
   int id = 0;
   LawnLayer layer = LawnLayer::kObstacle;
   std::size_t cells = 0;           // cells of its layer
+  std::vector<Cell> region;        // its region: the cells linked and filled, as drawn
   std::size_t points = 0;          // laser points on it (current pass only)
   std::size_t outline_points = 0;  // of them, on its vertical faces
   double height_m = 0.0;           // its top above the ground

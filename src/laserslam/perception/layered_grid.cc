@@ -1,6 +1,7 @@
 #include "laserslam/perception/layered_grid.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "laserslam/common/validate.h"
@@ -49,6 +50,7 @@ const char* lawn_layer_name(LawnLayer layer) {
 
 void LayeredGridOptions::validate() const {
   require_in_range(resolution_m, 0.005, 2.0, "resolution_m");
+  require_in_range(level_tilt_rad, 0.0, 0.5, "level_tilt_rad");
   require_in_range(min_obstacle_hits, 1, 10000, "min_obstacle_hits");
   require_in_range(min_low_object_hits, 1, 10000, "min_low_object_hits");
   require_in_range(obstacle_ratio, 0.0, 1.0, "obstacle_ratio");
@@ -156,12 +158,13 @@ void LayeredGrid::insert(const ProjectedScan& scan, int pass) {
     if (!accepted) continue;
     value.last_seen_s = std::max(value.last_seen_s, time);
     points_.push_back({point.point_m.cast<float>(), cell, static_cast<float>(point.height_m), time,
-                       pass, point.height_class});
+                       static_cast<float>(scan.tilt_rad), pass, point.height_class});
   }
-  // A ray crossing a cell shows that no tall obstacle stands there only where it runs at
-  // obstacle height: a tilted ray soon passes under a table top, which it cannot disprove.
+  // A level ray crossing a cell shows that no tall obstacle stands there (see the options for
+  // tilted ones), where it runs near the laser's height (the platform may pitch).
+  if (std::abs(scan.tilt_rad) > options_.level_tilt_rad) return;
   const Eigen::Vector3d& origin = scan.origin_m;
-  const double threshold_z = scan.ground_z_m + scan.obstacle_height_m;
+  const double threshold_z = scan.ground_z_m + scan.crossing_height_m;
   const auto free_ray = [&](const Eigen::Vector3d& end, bool ends_in_hit) {
     Eigen::Vector3d stop = end;
     bool reaches_end = true;

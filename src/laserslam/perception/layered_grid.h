@@ -27,10 +27,15 @@ struct LayeredGridOptions {
   double obstacle_ratio = 0.5;
   // Share of the cell's surface hits that must be on a low object (against ground hits).
   double low_object_ratio = 0.5;
+  // Only scans tilted at most this much (level scans) count rays as evidence against tall
+  // obstacles: a tilted scan's beams run under overhangs such as a table top, and its nearly
+  // level side beams only repeat the level scan's rays (which would count a grazed face twice).
+  double level_tilt_rad = 0.01;
 
   template <typename Visitor>
   void visit(Visitor& v) {
     v("resolution_m", resolution_m);
+    v("level_tilt_rad", level_tilt_rad);
     v("min_obstacle_hits", min_obstacle_hits);
     v("min_low_object_hits", min_low_object_hits);
     v("obstacle_ratio", obstacle_ratio);
@@ -40,8 +45,8 @@ struct LayeredGridOptions {
 };
 
 // Evidence held for one cell. Two parts, each stamped with the pass that produced it:
-//  - tall obstacles: scans that ended an obstacle-height beam here, and scans whose rays
-//    crossed the cell at obstacle height instead (lower rays may pass under a table top);
+//  - tall obstacles: scans that ended an obstacle-height beam here, and level scans whose rays
+//    crossed the cell instead;
 //  - surface: scans that saw a low object here, and scans that saw the ground here.
 // A level ray crossing a cell says nothing about low objects, so it refreshes only the first.
 struct LayeredCell {
@@ -70,6 +75,7 @@ class LayeredGrid {
     Cell cell;  // of the exact (double) point, which the float copy may miss at a border
     float height_m;
     float timestamp_s;
+    float tilt_rad;  // of the scan (0: level)
     std::int32_t pass;
     HeightClass height_class;
   };

@@ -21,6 +21,7 @@ const char* height_class_name(HeightClass height_class) {
 void HeightClassOptions::validate() const {
   require_non_negative(ground_margin_m, "ground_margin_m");
   require_non_negative(obstacle_margin_m, "obstacle_margin_m");
+  require_non_negative(crossing_margin_m, "crossing_margin_m");
   require(ground_margin_m < 5.0, "ground_margin_m", "must be < 5 m");
   require(obstacle_margin_m < 5.0, "obstacle_margin_m", "must be < 5 m");
 }
@@ -46,7 +47,7 @@ ProjectedScan project_scan(const LaserScan& scan, double tilt_rad,
   result.origin_m = map_from_laser.translation();
   result.laser_height_m = result.origin_m.z() - ground_z_m;
   result.ground_z_m = ground_z_m;
-  result.obstacle_height_m = result.laser_height_m - options.height.obstacle_margin_m;
+  result.crossing_height_m = result.laser_height_m - options.height.crossing_margin_m;
   result.points.reserve(scan.size());
   const Eigen::Matrix3d rotation = map_from_laser.linear();
   for (std::size_t i = 0; i < scan.size(); ++i) {

@@ -19,11 +19,15 @@ struct HeightClassOptions {
   // Points within this of the laser's height, or above, belong to tall obstacles: things a level
   // scan sees. Between the two margins a point is on a low object, which only a tilted scan sees.
   double obstacle_margin_m = 0.10;
+  // A ray is evidence against a tall obstacle only where it runs within this of the laser's
+  // height: lower down a tilted ray may pass under a table top that the level scan hits.
+  double crossing_margin_m = 0.01;
 
   template <typename Visitor>
   void visit(Visitor& v) {
     v("ground_margin_m", ground_margin_m);
     v("obstacle_margin_m", obstacle_margin_m);
+    v("crossing_margin_m", crossing_margin_m);
   }
   void validate() const;
 };
@@ -45,9 +49,9 @@ struct ProjectedScan {
   Eigen::Vector3d origin_m = Eigen::Vector3d::Zero();  // laser origin, map frame
   double laser_height_m = 0.0;                         // above the ground
   double ground_z_m = 0.0;                             // map z of the ground plane
-  // Height above the ground from which a point belongs to a tall obstacle (laser height less
-  // the obstacle margin): a ray tells about tall obstacles only where it runs at least this high.
-  double obstacle_height_m = 0.0;
+  // Height above the ground from which a ray tells about tall obstacles (laser height less the
+  // crossing margin): where it runs lower it may pass under a table top.
+  double crossing_height_m = 0.0;
   std::vector<ProjectedPoint> points;  // the hits
   // No-return beams: where each would have met the ground, or its end at the clear distance
   // when it never does. Evidence of free space up to there, never a hit.

@@ -16,6 +16,23 @@ struct StampedTilt {
   double tilt_rad;
 };
 
+// The tilt in force at each scan: the latest GIMBAL state at or before its time. Sorts both.
+void assign_tilts(LawnInput& input, std::vector<StampedTilt>& tilts) {
+  const auto by_time = [](const auto& a, const auto& b) { return a.timestamp_s < b.timestamp_s; };
+  std::stable_sort(tilts.begin(), tilts.end(), by_time);
+  std::stable_sort(input.fixes.begin(), input.fixes.end(), by_time);
+  std::stable_sort(input.imu.begin(), input.imu.end(), by_time);
+  std::stable_sort(
+      input.scans.begin(), input.scans.end(),
+      [](const LawnScan& a, const LawnScan& b) { return a.scan.timestamp_s < b.scan.timestamp_s; });
+  for (auto& lawn_scan : input.scans) {
+    const auto after =
+        std::upper_bound(tilts.begin(), tilts.end(), lawn_scan.scan.timestamp_s,
+                         [](double t, const StampedTilt& tilt) { return t < tilt.timestamp_s; });
+    if (after != tilts.begin()) lawn_scan.tilt_rad = std::prev(after)->tilt_rad;
+  }
+}
+
 std::string seconds(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3f", value);
@@ -77,20 +94,28 @@ LawnInput read_lawn_input(const std::filesystem::path& directory, const LawnInpu
     }
   }
   if (input.scans.empty()) throw InputError(laser_path.string(), 0, "", "log holds no laser scans");
-  const auto by_time = [](const auto& a, const auto& b) { return a.timestamp_s < b.timestamp_s; };
-  std::stable_sort(tilts.begin(), tilts.end(), by_time);
-  std::stable_sort(input.fixes.begin(), input.fixes.end(), by_time);
-  std::stable_sort(input.imu.begin(), input.imu.end(), by_time);
-  std::stable_sort(
-      input.scans.begin(), input.scans.end(),
-      [](const LawnScan& a, const LawnScan& b) { return a.scan.timestamp_s < b.scan.timestamp_s; });
-  // The tilt in force at a scan: the latest GIMBAL line at or before its time.
-  for (auto& lawn_scan : input.scans) {
-    const auto after =
-        std::upper_bound(tilts.begin(), tilts.end(), lawn_scan.scan.timestamp_s,
-                         [](double t, const StampedTilt& tilt) { return t < tilt.timestamp_s; });
-    if (after != tilts.begin()) lawn_scan.tilt_rad = std::prev(after)->tilt_rad;
+  assign_tilts(input, tilts);
+  return input;
+}
+
+LawnInput collect_lawn_input(MeasurementSource& source) {
+  LawnInput input;
+  input.scans_name = source.name();
+  std::vector<StampedTilt> tilts;
+  while (auto measurement = source.next()) {
+    if (auto* scan = std::get_if<LaserScan>(&*measurement)) {
+      input.scans.push_back(
+          {std::move(*scan), std::nullopt, source.name(), input.scans.size() + 1});
+    } else if (const auto* gimbal = std::get_if<GimbalState>(&*measurement)) {
+      tilts.push_back({gimbal->timestamp_s, gimbal->tilt_rad});
+    } else if (const auto* fix = std::get_if<GpsFix>(&*measurement)) {
+      input.fixes.push_back(*fix);
+    } else if (const auto* imu = std::get_if<ImuSample>(&*measurement)) {
+      input.imu.push_back(*imu);
+    }
   }
+  if (input.scans.empty()) throw InputError(source.name(), 0, "", "source holds no laser scans");
+  assign_tilts(input, tilts);
   return input;
 }
 

@@ -8,6 +8,7 @@
 #include "laserslam/sensors/gps_fix.h"
 #include "laserslam/sensors/imu_sample.h"
 #include "laserslam/sensors/laser_scan.h"
+#include "laserslam/sensors/measurement.h"
 
 namespace laserslam {
 
@@ -50,5 +51,9 @@ struct LawnInputOptions {
 // carries those messages. Throws InputError naming file and line for malformed lines, for time
 // going backwards within a file, or for a folder without scans.
 LawnInput read_lawn_input(const std::filesystem::path& directory, const LawnInputOptions& options);
+
+// The same from any measurement source (e.g. the simulator, in memory): scans are named by the
+// source and their index. Throws InputError when the source holds no scans.
+LawnInput collect_lawn_input(MeasurementSource& source);
 
 }  // namespace laserslam

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "laserslam/common/error.h"
 #include "laserslam/common/validate.h"
@@ -10,6 +11,7 @@
 #include "laserslam/io/image_file.h"
 #include "laserslam/io/tum_file.h"
 #include "laserslam/perception/lawn_map_output.h"
+#include "laserslam/pipelines/station_refinement.h"
 
 namespace laserslam {
 namespace {
@@ -111,61 +113,32 @@ struct Context {
   }
 };
 
-void refine_stations(Context& context, std::vector<LawnStation>& stations) {
-  const SimpleScanMatcher matcher(context.options.matcher);
-  std::vector<SensedPoints> points(stations.size());
-  std::vector<Pose2> original;
+// Corrects the stations' poses by matching their level scans (station_refinement.h); the prior
+// of each is the standard error of its averaged GPS pose (times √2: the other station of a pair
+// is as uncertain), or the matcher's when poses are not averaged.
+void refine_station_poses(Context& context, std::vector<LawnStation>& stations) {
+  const auto& o = context.options;
+  std::vector<StationPoints> points(stations.size());
   for (std::size_t s = 0; s < stations.size(); ++s) {
-    points[s] = context.level_points(stations[s]);
-    original.push_back(planar_pose(stations[s].map_from_body));
-  }
-  for (int round = 0; round < context.options.refine_rounds; ++round) {
-    for (std::size_t s = 0; s < stations.size(); ++s) {
-      if (points[s].points.empty()) continue;
-      // First round: each station against the ones before it; later rounds: against all others.
-      const Eigen::Vector2d about = stations[s].map_from_body.translation().head<2>();
-      SensedPoints reference;
-      for (std::size_t k = 0; k < stations.size(); ++k) {
-        if (k == s || (round == 0 && k > s)) continue;
-        for (std::size_t i = 0; i < points[k].points.size(); ++i) {
-          reference.points.push_back(points[k].points[i] - about);
-          reference.sensors.push_back(points[k].sensors[i] - about);
-        }
-      }
-      if (reference.points.empty()) continue;
-      SensedPoints local;
-      for (std::size_t i = 0; i < points[s].points.size(); ++i) {
-        local.points.push_back(points[s].points[i] - about);
-        local.sensors.push_back(points[s].sensors[i] - about);
-      }
-      // The prior refers to the station's GPS pose, also in later rounds: its mean undoes the
-      // corrections applied so far.
-      const Pose2 now = planar_pose(stations[s].map_from_body);
-      MatchPrior prior{Pose2(original[s].translation() - now.translation(),
-                             normalize_angle(original[s].theta() - now.theta())),
-                       context.options.matcher.prior_sigma_m,
-                       context.options.matcher.prior_sigma_rad};
-      if (context.options.stations.average_pose) {
-        const auto& o = context.options;
-        prior.sigma_m =
-            std::max(o.refine_min_prior_sigma_m, std::sqrt(2.0) * stations[s].position_sigma_m);
-        prior.sigma_rad =
-            std::max(o.refine_min_prior_sigma_rad, std::sqrt(2.0) * stations[s].yaw_sigma_rad);
-      }
-      const ScanMatch match = matcher.match(reference, local, prior);
-      if (!match.accepted) continue;
-      const Eigen::Isometry3d correction = planar_correction(match.correction, about);
-      for (std::size_t i = stations[s].first_scan; i < stations[s].end_scan; ++i) {
-        context.scan_poses[i] = correction * context.scan_poses[i];
-      }
-      stations[s].map_from_body = correction * stations[s].map_from_body;
-      stations[s].refined = true;
-      const auto move = [&](Eigen::Vector2d& p) {
-        p = (correction * Eigen::Vector3d(p.x(), p.y(), 0.0)).head<2>();
-      };
-      for (auto& p : points[s].points) move(p);
-      for (auto& p : points[s].sensors) move(p);
+    points[s].points = context.level_points(stations[s]);
+    points[s].center = stations[s].map_from_body.translation().head<2>();
+    points[s].sigma_m = o.matcher.prior_sigma_m;
+    points[s].sigma_rad = o.matcher.prior_sigma_rad;
+    if (o.stations.average_pose) {
+      points[s].sigma_m = std::max(o.refine_min_prior_sigma_m, stations[s].position_sigma_m);
+      points[s].sigma_rad = std::max(o.refine_min_prior_sigma_rad, stations[s].yaw_sigma_rad);
     }
+  }
+  const StationRefinement refinement =
+      refine_stations(points, SimpleScanMatcher(o.matcher), o.refinement);
+  for (std::size_t s = 0; s < stations.size(); ++s) {
+    const Eigen::Isometry3d correction =
+        planar_correction(refinement.corrections[s], points[s].center);
+    for (std::size_t i = stations[s].first_scan; i < stations[s].end_scan; ++i) {
+      context.scan_poses[i] = correction * context.scan_poses[i];
+    }
+    stations[s].map_from_body = correction * stations[s].map_from_body;
+    stations[s].refined = refinement.matched_pairs[s] > 0;
   }
 }
 
@@ -201,7 +174,7 @@ void LawnJobOptions::validate() const {
   validate_nested(rig, "rig");
   validate_nested(poses, "poses");
   validate_nested(stations, "stations");
-  require_in_range(refine_rounds, 1, 20, "refine_rounds");
+  validate_nested(refinement, "refinement");
   require_positive(refine_min_prior_sigma_m, "refine_min_prior_sigma_m");
   require_positive(refine_min_prior_sigma_rad, "refine_min_prior_sigma_rad");
   validate_nested(matcher, "matcher");
@@ -252,7 +225,7 @@ LawnJobResult run_lawn_job(const LawnInput& input, const LawnJobOptions& options
     std::vector<Pose2> before;
     for (const auto& station : result.stations)
       before.push_back(planar_pose(station.map_from_body));
-    refine_stations(context, result.stations);
+    refine_station_poses(context, result.stations);
     for (std::size_t s = 0; s < result.stations.size(); ++s) {
       const Pose2 after = planar_pose(result.stations[s].map_from_body);
       result.stations[s].correction = Pose2(after.translation() - before[s].translation(),

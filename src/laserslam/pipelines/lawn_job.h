@@ -16,6 +16,7 @@
 #include "laserslam/perception/layered_grid.h"
 #include "laserslam/perception/scan_projection.h"
 #include "laserslam/pipelines/lawn_input.h"
+#include "laserslam/pipelines/station_refinement.h"
 #include "laserslam/slam/known_pose_mapper.h"
 
 namespace laserslam {
@@ -51,13 +52,12 @@ struct LawnJobOptions {
   // false: level scans only (2D mapping, the thesis's first experiment); true: level and tilted
   // scans (2D mapping with 3D perception).
   bool use_tilted_scans = true;
-  // Correct each station's GPS pose by matching its level scan against the level scans of the
-  // other stations (SimpleScanMatcher), in `refine_rounds` sweeps. With averaged station poses
-  // the prior on each correction is the standard error of the station's mean pose (from the
-  // scatter of its fixes and headings, times √2 for the other stations' own error), at least
-  // refine_min_prior_sigma_m / _rad; otherwise matcher.prior_sigma_m / _rad.
+  // Correct the stations' GPS poses by matching their level scans pairwise and solving the
+  // small pose graph (station_refinement.h). With averaged station poses each station's prior
+  // is the standard error of its mean pose (from the scatter of its fixes and headings), at
+  // least refine_min_prior_sigma_m / _rad; otherwise matcher.prior_sigma_m / _rad.
   bool refine_with_level_scans = false;
-  int refine_rounds = 2;
+  StationRefinementOptions refinement;
   double refine_min_prior_sigma_m = 0.005;
   double refine_min_prior_sigma_rad = 0.001;
   SimpleScanMatcherOptions matcher;
@@ -75,7 +75,7 @@ struct LawnJobOptions {
     v("stations", stations);
     v("use_tilted_scans", use_tilted_scans);
     v("refine_with_level_scans", refine_with_level_scans);
-    v("refine_rounds", refine_rounds);
+    v("refinement", refinement);
     v("refine_min_prior_sigma_m", refine_min_prior_sigma_m);
     v("refine_min_prior_sigma_rad", refine_min_prior_sigma_rad);
     v("matcher", matcher);

@@ -1,0 +1,417 @@
+#include "laserslam/pipelines/lawn_experiment.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "laserslam/common/validate.h"
+#include "laserslam/geometry/angle.h"
+#include "laserslam/grid/map_export.h"
+#include "laserslam/io/atomic_file.h"
+#include "laserslam/io/image_file.h"
+#include "laserslam/perception/lawn_map_output.h"
+#include "laserslam/sim/scenarios.h"
+
+namespace laserslam {
+namespace {
+
+// The objects of the lawn scenario (sim/worlds.h) and the thesis's measurements of them (mm).
+constexpr double kTableLengthMm = 1050.0;
+constexpr double kTableWidthMm = 350.0;
+constexpr double kBedLengthMm = 2280.0;
+constexpr double kBedWidthMm = 1030.0;
+constexpr double kThesisTableLengthMm = 1043.0;
+constexpr double kThesisTableWidthMm = 350.0;
+constexpr double kThesisBedLengthMm = 2265.0;
+constexpr double kThesisBedWidthMm = 1014.0;
+// An object counts as the table (bed) when its centre lies this close to the true one.
+constexpr double kMatchRadiusM = 0.6;
+
+struct Truth {
+  Eigen::Vector2d center;
+  double length_mm;
+  double width_mm;
+};
+
+// Where the table and the bed stand in one run of the experiment.
+struct Placement {
+  std::string name;  // key prefix and report heading
+  std::string title;
+  Eigen::Vector3d table;  // x, y, yaw_deg
+  Eigen::Vector3d bed;
+};
+
+ScenarioOptions lawn_scenario(const Placement& place, std::uint64_t seed, double gps_noise_m,
+                              double range_noise_m) {
+  ScenarioOptions o = scenario_defaults("lawn");
+  o.seed = seed;
+  o.gps.vertical_noise_m *= gps_noise_m / o.gps.horizontal_noise_m;
+  o.gps.horizontal_noise_m = gps_noise_m;
+  o.laser.range_noise_m = range_noise_m;
+  o.lawn.table_x_m = place.table.x();
+  o.lawn.table_y_m = place.table.y();
+  o.lawn.table_yaw_deg = place.table.z();
+  o.lawn.flower_bed_x_m = place.bed.x();
+  o.lawn.flower_bed_y_m = place.bed.y();
+  o.lawn.flower_bed_yaw_deg = place.bed.z();
+  return o;
+}
+
+// The job's rig and GPS set up as the scenario's mower carries them.
+LawnJobOptions job_for(const ScenarioOptions& o, LawnJobOptions job) {
+  if (o.laser_mount.roll_deg != 0.0 || o.laser_mount.pitch_deg != 0.0 ||
+      o.laser_mount.yaw_deg != 0.0) {
+    throw ConfigError("laser_mount", "the lawn experiment expects an upright laser mount");
+  }
+  job.rig.gimbal_position_m = {o.laser_mount.x_m, o.laser_mount.y_m, o.laser_mount.z_m};
+  job.rig.laser_offset_m = {0.0, 0.0, 0.0};
+  job.poses.gps_antenna_m = {o.gps_mount.x_m, o.gps_mount.y_m, o.gps_mount.z_m};
+  job.poses.origin_lat_lon_alt = {o.gps.origin_latitude_deg, o.gps.origin_longitude_deg,
+                                  o.gps.origin_altitude_m};
+  return job;
+}
+
+LawnInput simulate(const ScenarioOptions& o) {
+  ScenarioRun run = make_scenario(o);
+  return collect_lawn_input(*run.simulation);
+}
+
+Measured measure(const LawnJobResult& result, LawnLayer layer, const Truth& truth) {
+  Measured measured;
+  double best = kMatchRadiusM;
+  for (const auto& object : result.objects) {
+    if (object.layer != layer) continue;
+    const double d = (object.fitted.rectangle.center_m - truth.center).norm();
+    if (d >= best) continue;
+    best = d;
+    measured.found = true;
+    measured.length_mm = 1000.0 * object.fitted.rectangle.length_m;
+    measured.width_mm = 1000.0 * object.fitted.rectangle.width_m;
+    measured.center_error_mm = 1000.0 * d;
+  }
+  return measured;
+}
+
+// Any object (either layer) within the footprint's reach: "seen".
+bool anything_at(const LawnJobResult& result, const Truth& truth) {
+  for (const auto& object : result.objects) {
+    if ((object.fitted.rectangle.center_m - truth.center).norm() < kMatchRadiusM) return true;
+  }
+  return false;
+}
+
+DimensionStats statistics(const std::vector<Measured>& runs, const Truth& truth) {
+  DimensionStats stats;
+  stats.runs = static_cast<int>(runs.size());
+  double squares = 0.0;
+  for (const auto& m : runs) {
+    if (!m.found) continue;
+    ++stats.found;
+    stats.length_mean_mm += m.length_mm;
+    stats.width_mean_mm += m.width_mm;
+    stats.worst_error_mm = std::max({stats.worst_error_mm, std::abs(m.length_mm - truth.length_mm),
+                                     std::abs(m.width_mm - truth.width_mm)});
+    squares += m.center_error_mm * m.center_error_mm;
+  }
+  if (stats.found > 0) {
+    stats.length_mean_mm /= stats.found;
+    stats.width_mean_mm /= stats.found;
+    stats.length_mean_error_mm = stats.length_mean_mm - truth.length_mm;
+    stats.width_mean_error_mm = stats.width_mean_mm - truth.width_mm;
+    stats.center_rms_error_mm = std::sqrt(squares / stats.found);
+  }
+  return stats;
+}
+
+std::string key_for(double gps_noise_m) {
+  char text[32];
+  std::snprintf(text, sizeof text, "gps_%gcm", 100.0 * gps_noise_m);
+  return text;
+}
+
+std::string mm(double value, int digits = 1) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", digits, value);
+  return text;
+}
+
+std::string signed_mm(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%+.1f", value);
+  return text;
+}
+
+void add_stats(Metrics& metrics, const std::string& prefix, const DimensionStats& s) {
+  metrics.set(prefix + "_found_runs", s.found);
+  metrics.set(prefix + "_length_mean_mm", s.length_mean_mm);
+  metrics.set(prefix + "_width_mean_mm", s.width_mean_mm);
+  metrics.set(prefix + "_length_mean_error_mm", s.length_mean_error_mm);
+  metrics.set(prefix + "_width_mean_error_mm", s.width_mean_error_mm);
+  metrics.set(prefix + "_worst_error_mm", s.worst_error_mm);
+  metrics.set(prefix + "_center_rms_error_mm", s.center_rms_error_mm);
+}
+
+std::string stats_row(const std::string& label, const DimensionStats& s) {
+  if (s.found == 0)
+    return "| " + label + " | not found in " + std::to_string(s.runs) + " runs | | | |\n";
+  return "| " + label + " | " + mm(s.length_mean_mm) + " × " + mm(s.width_mean_mm) + " | " +
+         signed_mm(s.length_mean_error_mm) + " / " + signed_mm(s.width_mean_error_mm) + " | " +
+         mm(s.worst_error_mm) + " | " + std::to_string(s.found) + "/" + std::to_string(s.runs) +
+         " |\n";
+}
+
+RgbImage picture(const LawnJobResult& result) {
+  std::vector<Eigen::Vector2d> stations;
+  for (const auto& pose : result.trajectory) stations.push_back(pose.pose.translation());
+  return render_lawn_map(result.layers, result.objects, stations).image;
+}
+
+std::size_t low_cells_in(const LawnJobResult& result, const Truth& truth, double yaw_rad) {
+  const OrientedRectangle footprint = make_oriented_rectangle(
+      truth.center, truth.length_mm / 1000.0, truth.width_mm / 1000.0, yaw_rad);
+  const double r = result.layers.resolution_m();
+  std::size_t count = 0;
+  const Cell low = result.layers.cell_of(truth.center - Eigen::Vector2d::Constant(2.0));
+  const Cell high = result.layers.cell_of(truth.center + Eigen::Vector2d::Constant(2.0));
+  for (int y = low.y; y <= high.y; ++y) {
+    for (int x = low.x; x <= high.x; ++x) {
+      if (!footprint.contains(cell_center({x, y}, r))) continue;
+      count += result.layers.layer({x, y}) == LawnLayer::kLowObject ? 1 : 0;
+    }
+  }
+  return count;
+}
+
+}  // namespace
+
+void LawnExperimentOptions::validate() const {
+  require_in_range(seeds, 1, 1000, "seeds");
+  require(!gps_noise_m.empty(), "gps_noise_m", "needs at least one noise level");
+  for (const double g : gps_noise_m) require_in_range(g, 0.0, 10.0, "gps_noise_m");
+  require_in_range(range_noise_m, 0.0, 1.0, "range_noise_m");
+  validate_nested(job, "job");
+}
+
+namespace {
+
+// Experiments 1 and 2 for one placement: rows of statistics per GPS noise level.
+struct Row {
+  double gps;
+  DimensionStats table[2];  // level 2D mapping, without / with refinement
+  DimensionStats bed[2];    // with 3D perception
+};
+
+struct PlacementRun {
+  std::vector<Row> rows;
+  Measured first_table;
+  Measured first_bed;
+  int bed_seen_level_only = 0;
+  int level_only_runs = 0;
+};
+
+PlacementRun run_placement(const LawnExperimentOptions& options, const Placement& place,
+                           LawnExperimentResult& result, int& done, int total,
+                           const ProgressCallback& progress) {
+  PlacementRun out;
+  const Truth table{place.table.head<2>(), kTableLengthMm, kTableWidthMm};
+  const Truth bed{place.bed.head<2>(), kBedLengthMm, kBedWidthMm};
+  for (const double gps : options.gps_noise_m) {
+    std::vector<Measured> tables[2];
+    std::vector<Measured> beds[2];
+    for (int k = 0; k < options.seeds; ++k) {
+      const std::uint64_t seed = options.first_seed + static_cast<std::uint64_t>(k);
+      const ScenarioOptions scenario = lawn_scenario(place, seed, gps, options.range_noise_m);
+      const LawnInput input = simulate(scenario);
+      for (const int refine : {0, 1}) {
+        LawnJobOptions job = job_for(scenario, options.job);
+        job.refine_with_level_scans = refine == 1;
+        job.use_tilted_scans = false;
+        const LawnJobResult level = run_lawn_job(input, job);
+        tables[refine].push_back(measure(level, LawnLayer::kObstacle, table));
+        if (refine == 0) {
+          ++out.level_only_runs;
+          out.bed_seen_level_only += anything_at(level, bed) ? 1 : 0;
+        }
+        job.use_tilted_scans = true;
+        const LawnJobResult tilted = run_lawn_job(input, job);
+        beds[refine].push_back(measure(tilted, LawnLayer::kLowObject, bed));
+        const bool first = k == 0;
+        const std::string tag = place.name + "_" + key_for(gps) + (refine == 1 ? "_refined" : "");
+        if (first && (gps == options.gps_noise_m.front() || gps == options.gps_noise_m.back())) {
+          result.images.emplace_back(tag + "_level.png", picture(level));
+          result.images.emplace_back(tag + "_tilted.png", picture(tilted));
+        }
+        if (first && refine == 0 && gps == options.gps_noise_m.front()) {
+          out.first_table = tables[0].back();
+          out.first_bed = beds[0].back();
+        }
+      }
+      ++done;
+      if (progress) {
+        progress({static_cast<std::size_t>(done), static_cast<std::size_t>(total), -1.0});
+      }
+    }
+    out.rows.push_back({gps,
+                        {statistics(tables[0], table), statistics(tables[1], table)},
+                        {statistics(beds[0], bed), statistics(beds[1], bed)}});
+  }
+  return out;
+}
+
+void report_placement(std::ostringstream& report, Metrics& metrics, const Placement& place,
+                      const PlacementRun& run, const LawnExperimentOptions& options) {
+  for (const auto& row : run.rows) {
+    const std::string key = place.name + "_" + key_for(row.gps);
+    add_stats(metrics, key + "_table", row.table[0]);
+    add_stats(metrics, key + "_table_refined", row.table[1]);
+    add_stats(metrics, key + "_bed", row.bed[0]);
+    add_stats(metrics, key + "_bed_refined", row.bed[1]);
+  }
+  metrics.set(place.name + "_bed_seen_level_only_runs", run.bed_seen_level_only);
+  metrics.set(place.name + "_level_only_runs", run.level_only_runs);
+  const auto at = [](const Eigen::Vector3d& p) {
+    return "(" + mm(p.x(), 2) + ", " + mm(p.y(), 2) + ") m, " + mm(p.z(), 0) + "°";
+  };
+  report << "## " << place.title << "\n\nTable at " << at(place.table) << "; flower bed at "
+         << at(place.bed) << ".\n\n"
+         << "### Our measurement beside the thesis's (first seed, GPS "
+         << mm(100.0 * options.gps_noise_m.front(), 0) << " cm, no refinement)\n\n"
+         << "| object | true (mm) | thesis (mm) | laserslam (mm) |\n|---|---|---|---|\n"
+         << "| table (experiment 1, level 2D mapping) | 1050 × 350 | "
+         << mm(kThesisTableLengthMm, 0) << " × " << mm(kThesisTableWidthMm, 0) << " | "
+         << (run.first_table.found
+                 ? mm(run.first_table.length_mm) + " × " + mm(run.first_table.width_mm)
+                 : std::string("not found"))
+         << " |\n| flower bed (experiment 2, 2D mapping with 3D perception) | 2280 × 1030 | "
+         << mm(kThesisBedLengthMm, 0) << " × " << mm(kThesisBedWidthMm, 0) << " | "
+         << (run.first_bed.found ? mm(run.first_bed.length_mm) + " × " + mm(run.first_bed.width_mm)
+                                 : std::string("not found"))
+         << " |\n\n### Experiment 1: level 2D mapping of the table\n\n"
+         << "Mean measured size, mean signed error (length / width), worst |error| of either "
+         << "over the runs, runs in which the table was found.\n\n"
+         << "| GPS noise | mean size (mm) | mean error (mm) | worst (mm) | found |\n"
+         << "|---|---|---|---|---|\n";
+  for (const auto& row : run.rows) {
+    report << stats_row(mm(100.0 * row.gps, 0) + " cm", row.table[0]);
+    report << stats_row(mm(100.0 * row.gps, 0) + " cm, refined", row.table[1]);
+  }
+  report << "\nThe flower bed in level scans alone: an object there in " << run.bed_seen_level_only
+         << " of " << run.level_only_runs << " runs (it is lower than the laser).\n\n"
+         << "### Experiment 2: 2D mapping with 3D perception of the flower bed\n\n"
+         << "| GPS noise | mean size (mm) | mean error (mm) | worst (mm) | found |\n"
+         << "|---|---|---|---|---|\n";
+  for (const auto& row : run.rows) {
+    report << stats_row(mm(100.0 * row.gps, 0) + " cm", row.bed[0]);
+    report << stats_row(mm(100.0 * row.gps, 0) + " cm, refined", row.bed[1]);
+  }
+  report << "\n";
+}
+
+}  // namespace
+
+LawnExperimentResult run_lawn_experiment(const LawnExperimentOptions& options,
+                                         const ProgressCallback& progress) {
+  options.validate();
+  const auto start = std::chrono::steady_clock::now();
+  const ScenarioOptions defaults = scenario_defaults("lawn");
+  std::vector<Placement> places = {{"seen",
+                                    "Placement with every face seen by some scan point",
+                                    {options.table_x_m, options.table_y_m, options.table_yaw_deg},
+                                    {options.bed_x_m, options.bed_y_m, options.bed_yaw_deg}}};
+  if (options.scenario_placement) {
+    places.push_back(
+        {"scenario",
+         "The scenario's own placement (some faces never seen)",
+         {defaults.lawn.table_x_m, defaults.lawn.table_y_m, defaults.lawn.table_yaw_deg},
+         {defaults.lawn.flower_bed_x_m, defaults.lawn.flower_bed_y_m,
+          defaults.lawn.flower_bed_yaw_deg}});
+  }
+  LawnExperimentResult result;
+  Metrics& metrics = result.metrics;
+  std::ostringstream report;
+  report << "# Lawn mapping with 3D perception: the thesis's experiments on the `lawn` scenario\n\n"
+         << "Simulated garden (`laserslam sim --scenario lawn`, 16 × 12 m): SICK LMS200 (180°, "
+         << "0.5°, 8 m, range noise " << mm(1000.0 * options.range_noise_m, 0) << " mm) on a "
+         << "gimbal " << mm(defaults.laser_mount.z_m, 2) << " m up tilting 5..30°, 18 scan points; "
+         << "GPS (white noise per fix, " << mm(defaults.gps.rate_hz, 0) << " Hz, the noise levels "
+         << "below) and IMU. " << options.seeds << " seeds per setting. Station poses: the mean "
+         << "of the GPS fixes and IMU orientations while the mower stands still at a scan point; "
+         << "\"refined\": each station's level scan matched against the other stations' "
+         << "(SimpleScanMatcher, prior from the scatter of the station's fixes). Sizes are "
+         << "fitted rectangles (least-squares sides on the face points). The thesis measured the "
+         << "table as 1043 × 350 mm (-7 / 0) and the flower bed as 2265 × 1014 mm (-15 / -16).\n\n";
+  const int total = static_cast<int>(places.size() * options.gps_noise_m.size()) * options.seeds;
+  int done = 0;
+  for (const auto& place : places) {
+    const PlacementRun run = run_placement(options, place, result, done, total, progress);
+    report_placement(report, metrics, place, run, options);
+  }
+  metrics.set("seeds", options.seeds);
+  metrics.set("range_noise_m", options.range_noise_m);
+  metrics.set("thesis_table_length_mm", kThesisTableLengthMm);
+  metrics.set("thesis_table_width_mm", kThesisTableWidthMm);
+  metrics.set("thesis_bed_length_mm", kThesisBedLengthMm);
+  metrics.set("thesis_bed_width_mm", kThesisBedWidthMm);
+
+  if (options.moved_bed_pass) {
+    // Part 3: the same garden mapped again 5 minutes later with the bed moved.
+    const Placement& place = places.front();
+    const double gps = options.gps_noise_m.front();
+    const ScenarioOptions first =
+        lawn_scenario(place, options.first_seed, gps, options.range_noise_m);
+    LawnInput input = simulate(first);
+    ScenarioOptions second = first;
+    second.seed = options.first_seed + 1000;
+    second.lawn.flower_bed_x_m = options.moved_bed_x_m;
+    second.lawn.flower_bed_y_m = options.moved_bed_y_m;
+    second.lawn.flower_bed_yaw_deg = options.moved_bed_yaw_deg;
+    second.start_time_s = input.scans.back().scan.timestamp_s + 300.0;
+    const LawnInput later = simulate(second);
+    input.scans.insert(input.scans.end(), later.scans.begin(), later.scans.end());
+    input.fixes.insert(input.fixes.end(), later.fixes.begin(), later.fixes.end());
+    input.imu.insert(input.imu.end(), later.imu.begin(), later.imu.end());
+    const LawnJobResult both = run_lawn_job(input, job_for(first, options.job));
+    const Truth old_place{place.bed.head<2>(), kBedLengthMm, kBedWidthMm};
+    const Truth moved{{options.moved_bed_x_m, options.moved_bed_y_m}, kBedLengthMm, kBedWidthMm};
+    const Measured at_new = measure(both, LawnLayer::kLowObject, moved);
+    const Measured at_old = measure(both, LawnLayer::kLowObject, old_place);
+    const std::size_t old_cells = low_cells_in(both, old_place, deg_to_rad(place.bed.z()));
+    const std::size_t new_cells = low_cells_in(both, moved, deg_to_rad(options.moved_bed_yaw_deg));
+    metrics.set("moved_bed_passes", both.metrics.number("passes"));
+    metrics.set("moved_bed_found_at_new_place", at_new.found);
+    metrics.set("moved_bed_found_at_old_place", at_old.found);
+    metrics.set("moved_bed_length_mm", at_new.length_mm);
+    metrics.set("moved_bed_width_mm", at_new.width_mm);
+    metrics.set("moved_bed_old_footprint_low_cells", old_cells);
+    metrics.set("moved_bed_new_footprint_low_cells", new_cells);
+    result.images.emplace_back("moved_bed_two_passes.png", picture(both));
+    report << "## Repeated passes: the flower bed moved between two passes\n\n"
+           << "Pass 1 as above (seen placement, first seed); pass 2, 5 min later, with the bed at ("
+           << mm(options.moved_bed_x_m, 2) << ", " << mm(options.moved_bed_y_m, 2) << ") m turned "
+           << mm(options.moved_bed_yaw_deg, 0)
+           << "°. Passes found: " << both.metrics.number("passes") << ". Found at the new place: "
+           << (at_new.found ? "yes (" + mm(at_new.length_mm) + " × " + mm(at_new.width_mm) + " mm)"
+                            : std::string("no"))
+           << "; at the old place: " << (at_old.found ? "yes" : "no")
+           << "; low-object cells left in the old footprint: " << old_cells
+           << " (new footprint: " << new_cells << "). Picture: moved_bed_two_passes.png.\n\n";
+  }
+  report << "## Pictures\n\n`<placement>_gps_<noise>[_refined]_level.png`: level scans only; "
+         << "`..._tilted.png`: with the tilted scans. Grey unknown, green free/mowable, orange "
+         << "low object, black obstacle; red: fitted rectangles of low objects, blue: of "
+         << "obstacles, purple: outlines; blue dots: scan points.\n";
+  metrics.set("wall_time_s",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  result.report_markdown = report.str();
+  return result;
+}
+
+void write_lawn_experiment(const std::filesystem::path& directory,
+                           const LawnExperimentResult& result) {
+  for (const auto& [name, image] : result.images) write_png(directory / name, image);
+  write_file_atomically(directory / "report.md", result.report_markdown);
+  result.metrics.write(directory);
+}
+
+}  // namespace laserslam

@@ -1,0 +1,117 @@
+#include "laserslam/pipelines/station_refinement.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "laserslam/common/validate.h"
+
+namespace laserslam {
+namespace {
+
+Eigen::Vector2d perp(const Eigen::Vector2d& v) { return {-v.y(), v.x()}; }
+
+// The station's points moved by its correction (about its centre).
+SensedPoints corrected(const StationPoints& station, const Eigen::Vector3d& d) {
+  const Eigen::Rotation2Dd rotation(d.z());
+  const auto move = [&](const Eigen::Vector2d& p) -> Eigen::Vector2d {
+    return rotation * (p - station.center) + station.center + d.head<2>();
+  };
+  SensedPoints out;
+  out.points.reserve(station.points.points.size());
+  out.sensors.reserve(station.points.sensors.size());
+  for (const auto& p : station.points.points) out.points.push_back(move(p));
+  for (const auto& s : station.points.sensors) out.sensors.push_back(move(s));
+  return out;
+}
+
+SensedPoints shifted(const SensedPoints& set, const Eigen::Vector2d& origin) {
+  SensedPoints out = set;
+  for (auto& p : out.points) p -= origin;
+  for (auto& s : out.sensors) s -= origin;
+  return out;
+}
+
+}  // namespace
+
+void StationRefinementOptions::validate() const {
+  require_in_range(iterations, 1, 50, "iterations");
+  require_positive(max_pair_distance_m, "max_pair_distance_m");
+  require_in_range(information_scale, 1e-6, 1.0, "information_scale");
+}
+
+StationRefinement refine_stations(const std::vector<StationPoints>& stations,
+                                  const SimpleScanMatcher& matcher,
+                                  const StationRefinementOptions& options) {
+  options.validate();
+  const std::size_t n = stations.size();
+  StationRefinement result;
+  std::vector<Eigen::Vector3d> total(n, Eigen::Vector3d::Zero());
+  for (int iteration = 0; iteration < options.iterations; ++iteration) {
+    std::vector<SensedPoints> points(n);
+    std::vector<Eigen::Vector2d> centers(n);
+    for (std::size_t s = 0; s < n; ++s) {
+      points[s] = corrected(stations[s], total[s]);
+      centers[s] = stations[s].center + total[s].head<2>();
+    }
+    // Normal equations of the increments Δ (3 per station): GPS priors on total + Δ, and one
+    // constraint per accepted pair, r = [t_j - t_i - θ_i perp(c_j - c_i) - t_c; θ_j - θ_i - θ_c].
+    const auto size = static_cast<Eigen::Index>(3 * n);
+    Eigen::MatrixXd h = Eigen::MatrixXd::Zero(size, size);
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(size);
+    for (std::size_t s = 0; s < n; ++s) {
+      const Eigen::Vector3d w(1.0 / (stations[s].sigma_m * stations[s].sigma_m),
+                              1.0 / (stations[s].sigma_m * stations[s].sigma_m),
+                              1.0 / (stations[s].sigma_rad * stations[s].sigma_rad));
+      const auto k = static_cast<Eigen::Index>(3 * s);
+      h.block<3, 3>(k, k) += Eigen::Matrix3d(w.asDiagonal());
+      b.segment<3>(k) -= w.cwiseProduct(total[s]);
+    }
+    std::vector<std::size_t> matched(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (points[i].points.empty()) continue;
+      for (std::size_t j = i + 1; j < n; ++j) {
+        if (points[j].points.empty() ||
+            (centers[j] - centers[i]).norm() > options.max_pair_distance_m) {
+          continue;
+        }
+        ++result.pairs_tried;
+        const double sigma_m = std::hypot(stations[i].sigma_m, stations[j].sigma_m);
+        const double sigma_rad = std::hypot(stations[i].sigma_rad, stations[j].sigma_rad);
+        const ScanMatch match =
+            matcher.match(shifted(points[i], centers[j]), shifted(points[j], centers[j]),
+                          MatchPrior{Pose2(), sigma_m, sigma_rad});
+        if (!match.accepted) continue;
+        ++result.pairs_accepted;
+        ++matched[i];
+        ++matched[j];
+        // r = A Δ - c with A = [-I, -perp(c_j - c_i), I, 0; 0, -1, 0, 1] over (Δ_i, Δ_j).
+        Eigen::Matrix<double, 3, 6> a = Eigen::Matrix<double, 3, 6>::Zero();
+        a.block<3, 3>(0, 0) = -Eigen::Matrix3d::Identity();
+        a.block<2, 1>(0, 2) = -perp(centers[j] - centers[i]);
+        a.block<3, 3>(0, 3) = Eigen::Matrix3d::Identity();
+        const Eigen::Vector3d c(match.correction.x(), match.correction.y(),
+                                match.correction.theta());
+        const Eigen::Matrix3d information = options.information_scale * match.information;
+        const Eigen::Matrix<double, 6, 6> hh = a.transpose() * information * a;
+        const Eigen::Matrix<double, 6, 1> bb = a.transpose() * information * c;
+        const auto ki = static_cast<Eigen::Index>(3 * i);
+        const auto kj = static_cast<Eigen::Index>(3 * j);
+        h.block<3, 3>(ki, ki) += hh.block<3, 3>(0, 0);
+        h.block<3, 3>(ki, kj) += hh.block<3, 3>(0, 3);
+        h.block<3, 3>(kj, ki) += hh.block<3, 3>(3, 0);
+        h.block<3, 3>(kj, kj) += hh.block<3, 3>(3, 3);
+        b.segment<3>(ki) += bb.head<3>();
+        b.segment<3>(kj) += bb.tail<3>();
+      }
+    }
+    const Eigen::VectorXd delta = h.ldlt().solve(b);
+    for (std::size_t s = 0; s < n; ++s)
+      total[s] += delta.segment<3>(static_cast<Eigen::Index>(3 * s));
+    result.matched_pairs = matched;
+  }
+  result.corrections.reserve(n);
+  for (const auto& d : total) result.corrections.emplace_back(d.x(), d.y(), d.z());
+  return result;
+}
+
+}  // namespace laserslam
