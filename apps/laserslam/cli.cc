@@ -15,6 +15,16 @@ void ConfigArguments::add_to(CLI::App& command, const std::string& default_confi
                      "Override one option, e.g. --set mapper.grid.resolution_m=0.1 (repeatable)");
 }
 
+CLI::App& experiment_command(CLI::App& app) {
+  for (CLI::App* sub : app.get_subcommands({})) {
+    if (sub->get_name() == "experiment") return *sub;
+  }
+  CLI::App* experiment =
+      app.add_subcommand("experiment", "Reproduce a paper's experiments (reports, PNGs, metrics)");
+  experiment->require_subcommand(1);
+  return *experiment;
+}
+
 double monotonic_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -45,7 +55,8 @@ void ProgressReporter::draw(const ProgressUpdate& update) {
   const double elapsed = now - start_s_;
   const double rate = elapsed > 0.0 ? static_cast<double>(update.done) / elapsed : 0.0;
   double fraction = update.fraction;
-  if (update.total > 0) fraction = static_cast<double>(update.done) / static_cast<double>(update.total);
+  if (update.total > 0)
+    fraction = static_cast<double>(update.done) / static_cast<double>(update.total);
   std::string line = "\r" + label_ + ": " + std::to_string(update.done);
   if (update.total > 0) line += "/" + std::to_string(update.total);
   line += " " + unit_;

@@ -71,6 +71,10 @@ class ProgressReporter {
   double last_draw_s_ = -1.0;
 };
 
+// The `experiment` command that groups the paper reproductions (`laserslam experiment lawn`,
+// ...): created by the first command that needs it, found by the others.
+CLI::App& experiment_command(CLI::App& app);
+
 double monotonic_seconds();
 long peak_rss_kib();
 

@@ -9,5 +9,7 @@ void add_info_command(CLI::App& app);
 void add_map_command(CLI::App& app);
 void add_scenarios_command(CLI::App& app);
 void add_sim_command(CLI::App& app);
+// `lawn` and `experiment lawn` (commands/lawn.cc).
+void add_lawn_commands(CLI::App& app);
 
 }  // namespace laserslam::cli

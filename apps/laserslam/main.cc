@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   add_map_command(app);
   add_scenarios_command(app);
   add_sim_command(app);
+  add_lawn_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <unordered_map>
 
 #include "laserslam/common/error.h"
 #include "laserslam/common/validate.h"
@@ -97,17 +98,51 @@ struct Context {
                         options.projection);
   }
 
-  // The station's level-scan hits at obstacle height, on the plane, with the laser position.
-  SensedPoints level_points(const LawnStation& station) const {
+  // What a station's scans show of vertical structure, on the plane, with the laser position
+  // of each point: its level-scan hits at obstacle height and, when the tilted scans are used,
+  // their hits where the station saw one place at several heights (a wall's or a flower bed's
+  // face, a post) rather than at one (a top face, the ground), which would not line up between
+  // stations.
+  SensedPoints match_points(const LawnStation& station) const {
     SensedPoints points;
+    struct Candidate {
+      Eigen::Vector2d point;
+      Eigen::Vector2d sensor;
+      Cell cell;
+    };
+    std::vector<Candidate> tilted;
+    std::unordered_map<std::uint64_t, std::pair<double, double>> extent;  // cell: min, max z
+    const double cell_size = options.refine_vertical_cell_m;
+    const auto key = [](const Cell& c) {
+      return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.x)) << 32) |
+             static_cast<std::uint32_t>(c.y);
+    };
     for (std::size_t i = station.first_scan; i < station.end_scan; ++i) {
-      if (!is_level(input.scans[i], options.stations)) continue;
+      const bool level = is_level(input.scans[i], options.stations);
+      if (!level && !options.use_tilted_scans) continue;
       const ProjectedScan projected = project(i);
       for (const auto& p : projected.points) {
-        if (p.height_class != HeightClass::kObstacle) continue;
-        points.points.push_back(p.point_m.head<2>());
-        points.sensors.push_back(projected.origin_m.head<2>());
+        if (p.height_class == HeightClass::kGround) continue;
+        const Eigen::Vector2d xy = p.point_m.head<2>();
+        const Eigen::Vector2d sensor = projected.origin_m.head<2>();
+        if (level && p.height_class == HeightClass::kObstacle) {
+          points.points.push_back(xy);
+          points.sensors.push_back(sensor);
+        }
+        const Cell cell = cell_of(xy, cell_size);
+        auto [it, inserted] = extent.try_emplace(key(cell), p.height_m, p.height_m);
+        if (!inserted) {
+          it->second.first = std::min(it->second.first, p.height_m);
+          it->second.second = std::max(it->second.second, p.height_m);
+        }
+        if (!level) tilted.push_back({xy, sensor, cell});
       }
+    }
+    for (const auto& c : tilted) {
+      const auto& [low, high] = extent.at(key(c.cell));
+      if (high - low < options.refine_vertical_extent_m) continue;
+      points.points.push_back(c.point);
+      points.sensors.push_back(c.sensor);
     }
     return points;
   }
@@ -120,7 +155,7 @@ void refine_station_poses(Context& context, std::vector<LawnStation>& stations) 
   const auto& o = context.options;
   std::vector<StationPoints> points(stations.size());
   for (std::size_t s = 0; s < stations.size(); ++s) {
-    points[s].points = context.level_points(stations[s]);
+    points[s].points = context.match_points(stations[s]);
     points[s].center = stations[s].map_from_body.translation().head<2>();
     points[s].sigma_m = o.matcher.prior_sigma_m;
     points[s].sigma_rad = o.matcher.prior_sigma_rad;
@@ -160,6 +195,10 @@ RangeData level_range_data(const ProjectedScan& scan) {
 }  // namespace
 
 LawnJobOptions::LawnJobOptions() {
+  // The lawn mower as simulated (`laserslam sim --scenario lawn`): LMS200 (8 m) on a gimbal
+  // 0.3 m ahead of the body origin and 0.72 m up, GPS antenna 1.2 m up.
+  rig.gimbal_position_m = {0.3, 0.0, 0.72};
+  poses.gps_antenna_m = {0.0, 0.0, 1.2};
   level_map.range_data.max_usable_range_m = 8.0;
   level_map.range_data.no_return_clear_distance_m = 5.0;
 }
@@ -177,6 +216,8 @@ void LawnJobOptions::validate() const {
   validate_nested(refinement, "refinement");
   require_positive(refine_min_prior_sigma_m, "refine_min_prior_sigma_m");
   require_positive(refine_min_prior_sigma_rad, "refine_min_prior_sigma_rad");
+  require_in_range(refine_vertical_cell_m, 0.005, 1.0, "refine_vertical_cell_m");
+  require_positive(refine_vertical_extent_m, "refine_vertical_extent_m");
   validate_nested(matcher, "matcher");
   validate_nested(projection, "projection");
   validate_nested(layers, "layers");

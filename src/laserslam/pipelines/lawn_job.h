@@ -60,6 +60,10 @@ struct LawnJobOptions {
   StationRefinementOptions refinement;
   double refine_min_prior_sigma_m = 0.005;
   double refine_min_prior_sigma_rad = 0.001;
+  // With tilted scans, their hits join the match where a station saw one place (a cell of this
+  // size) at heights spanning at least refine_vertical_extent_m: vertical faces and posts.
+  double refine_vertical_cell_m = 0.05;
+  double refine_vertical_extent_m = 0.05;
   SimpleScanMatcherOptions matcher;
   ScanProjectionOptions projection;
   LayeredGridOptions layers;
@@ -67,7 +71,7 @@ struct LawnJobOptions {
   KnownPoseMapperOptions level_map;  // occupancy grid of the level scans (map.pgm)
   MapExportOptions map_export;
 
-  LawnJobOptions();  // LMS200-like defaults: 8 m usable range
+  LawnJobOptions();  // the simulated lawn mower's rig; LMS200: 8 m usable range
   template <typename Visitor>
   void visit(Visitor& v) {
     v("rig", rig);
@@ -78,6 +82,8 @@ struct LawnJobOptions {
     v("refinement", refinement);
     v("refine_min_prior_sigma_m", refine_min_prior_sigma_m);
     v("refine_min_prior_sigma_rad", refine_min_prior_sigma_rad);
+    v("refine_vertical_cell_m", refine_vertical_cell_m);
+    v("refine_vertical_extent_m", refine_vertical_extent_m);
     v("matcher", matcher);
     v("projection", projection);
     v("layers", layers);

@@ -1,0 +1,115 @@
+// laserslam lawn --input DIR --out DIR: lawn-mower mapping with 3D perception from the laser log
+// (with GIMBAL lines), the GPS log and the IMU log of a folder.
+// laserslam experiment lawn --out DIR: the thesis's two experiments on the simulated lawn.
+#include <cstdio>
+
+#include "cli.h"
+#include "commands.h"
+#include "laserslam/common/validate.h"
+#include "laserslam/io/atomic_file.h"
+#include "laserslam/pipelines/lawn_experiment.h"
+#include "laserslam/pipelines/lawn_input.h"
+#include "laserslam/pipelines/lawn_job.h"
+
+namespace laserslam::cli {
+namespace {
+
+// Everything `laserslam lawn` takes from --config / --set.
+struct LawnCommandOptions {
+  LawnInputOptions input;
+  LawnJobOptions job;
+
+  template <typename Visitor>
+  void visit(Visitor& v) {
+    v("input", input);
+    v("job", job);
+  }
+  void validate() const {
+    validate_nested(input, "input");
+    validate_nested(job, "job");
+  }
+};
+
+struct LawnArguments {
+  std::string input;
+  std::string out;
+  bool level_only = false;
+  bool refine = false;
+  bool quiet = false;
+  ConfigArguments config;
+};
+
+struct ExperimentArguments {
+  std::string out;
+  int seeds = 0;  // 0: from the options
+  bool quiet = false;
+  ConfigArguments config;
+};
+
+void add_lawn_command(CLI::App& app) {
+  auto arguments = std::make_shared<LawnArguments>();
+  CLI::App* command = app.add_subcommand(
+      "lawn", "Lawn mapping with 3D perception: layered map, objects with sizes (objects.json)");
+  command
+      ->add_option("--input", arguments->input,
+                   "Folder with laser.log (scans + GIMBAL), gps.log, imu.log")
+      ->required();
+  command->add_option("--out", arguments->out, "Output folder")->required();
+  command->add_flag("--level-only", arguments->level_only,
+                    "Level scans only (2D mapping; same as --set job.use_tilted_scans=false)");
+  command->add_flag("--refine", arguments->refine,
+                    "Refine the scan points' GPS poses by matching their level scans "
+                    "(same as --set job.refine_with_level_scans=true)");
+  command->add_flag("--quiet", arguments->quiet, "No progress output");
+  arguments->config.add_to(*command);
+  command->callback([arguments] {
+    LawnCommandOptions options;
+    options = arguments->config.load(options);
+    if (arguments->level_only) options.job.use_tilted_scans = false;
+    if (arguments->refine) options.job.refine_with_level_scans = true;
+    const LawnInput input = read_lawn_input(arguments->input, options.input);
+    prepare_output_directory(arguments->out);
+    ProgressReporter progress("lawn", "scans", !arguments->quiet);
+    const LawnJobResult result = run_lawn_job(input, options.job, progress.callback());
+    progress.finish();
+    write_lawn_outputs(arguments->out, result, options.job);
+    if (!arguments->quiet) {
+      std::size_t low = 0;
+      for (const auto& object : result.objects) low += object.layer == LawnLayer::kLowObject;
+      std::printf("%zu scans at %zu scan points, %zu objects (%zu low), written to %s\n",
+                  input.scans.size(), result.stations.size(), result.objects.size(), low,
+                  arguments->out.c_str());
+    }
+  });
+}
+
+void add_experiment_lawn_command(CLI::App& app) {
+  auto arguments = std::make_shared<ExperimentArguments>();
+  CLI::App* command = experiment_command(app).add_subcommand(
+      "lawn", "The lawn thesis's experiments on the simulated lawn: report.md, PNGs, metrics.json");
+  command->add_option("--out", arguments->out, "Output folder")->required();
+  command->add_option("--seeds", arguments->seeds, "Seeds per setting (default 10)")
+      ->check(CLI::Range(1, 1000));
+  command->add_flag("--quiet", arguments->quiet, "No progress output");
+  arguments->config.add_to(*command);
+  command->callback([arguments] {
+    LawnExperimentOptions options;
+    options = arguments->config.load(options);
+    if (arguments->seeds > 0) options.seeds = arguments->seeds;
+    prepare_output_directory(arguments->out);
+    ProgressReporter progress("experiment lawn", "runs", !arguments->quiet);
+    const LawnExperimentResult result = run_lawn_experiment(options, progress.callback());
+    progress.finish();
+    write_lawn_experiment(arguments->out, result);
+    if (!arguments->quiet) std::printf("report written to %s/report.md\n", arguments->out.c_str());
+  });
+}
+
+}  // namespace
+
+void add_lawn_commands(CLI::App& app) {
+  add_lawn_command(app);
+  add_experiment_lawn_command(app);
+}
+
+}  // namespace laserslam::cli
