@@ -92,6 +92,32 @@ TEST(LayeredGrid, LaterPassReplacesAMovedBed) {
   EXPECT_FLOAT_EQ(cell->last_seen_s, 100.0F);
 }
 
+TEST(LayeredGrid, LaterPassRaysRunningBelowTheOldTopRefuteIt) {
+  // Tilted rays from (0, 0, 0.5) down to the ground at x = `reach` along y in [-0.2, 0.2].
+  const auto tilted_to = [](double reach, double t) {
+    std::vector<ProjectedPoint> ends;
+    for (double y = -0.2; y <= 0.2 + 1e-9; y += 0.02) ends.push_back(point(reach, y, 0.0));
+    ProjectedScan scan = scan_of(ends, t);
+    scan.tilt_rad = 0.2;
+    return scan;
+  };
+  LayeredGrid grid;
+  grid.insert(scan_of(bed_top(2.0, 2.5), 0.0), 0);
+  // Same pass: rays over the bed's cells (the bed's own face cells, a partly covered cell)
+  // are no evidence against it.
+  grid.insert(tilted_to(3.0, 1.0), 0);
+  EXPECT_EQ(grid.layer(grid.cell_of({2.2, 0.0})), LawnLayer::kLowObject);
+  // Later pass, rays reaching the ground at 8 m: over the bed they run at 0.34..0.37 m, above
+  // its 0.3 m top, so the bed may still be there.
+  grid.insert(tilted_to(8.0, 10.0), 1);
+  EXPECT_EQ(grid.layer(grid.cell_of({2.2, 0.0})), LawnLayer::kLowObject);
+  // Later pass, rays reaching the ground at 3 m: over the bed they run at 0.08..0.17 m, through
+  // where the bed was: it is gone, though no beam ended there.
+  grid.insert(tilted_to(3.0, 20.0), 1);
+  EXPECT_EQ(grid.layer(grid.cell_of({2.2, 0.0})), LawnLayer::kFree);
+  EXPECT_EQ(grid.find(grid.cell_of({2.2, 0.0}))->surface_pass, 1);
+}
+
 TEST(LayeredGrid, LevelRaysDoNotEraseLowObjectsTheyPassAbove) {
   LayeredGrid grid;
   grid.insert(scan_of(bed_top(2.0, 2.5), 0.0), 0);

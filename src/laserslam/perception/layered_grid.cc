@@ -55,6 +55,7 @@ void LayeredGridOptions::validate() const {
   require_in_range(min_low_object_hits, 1, 10000, "min_low_object_hits");
   require_in_range(obstacle_ratio, 0.0, 1.0, "obstacle_ratio");
   require_in_range(low_object_ratio, 0.0, 1.0, "low_object_ratio");
+  require_in_range(refute_margin_m, 0.0, 1.0, "refute_margin_m");
 }
 
 LayeredGrid::LayeredGrid(LayeredGridOptions options) : options_((options.validate(), options)) {}
@@ -148,7 +149,11 @@ void LayeredGrid::insert(const ProjectedScan& scan, int pass) {
         break;
       case HeightClass::kLowObject:
         accepted = enter_pass(value.surface_pass, pass, value.low_hits, value.ground_hits);
+        if (accepted && value.low_hits == 0) value.low_top_m = 0.0F;
         if (accepted && mark(value, kLowHit)) increment(value.low_hits);
+        if (accepted) {
+          value.low_top_m = std::max(value.low_top_m, static_cast<float>(point.height_m));
+        }
         break;
       case HeightClass::kGround:
         accepted = enter_pass(value.surface_pass, pass, value.low_hits, value.ground_hits);
@@ -160,10 +165,11 @@ void LayeredGrid::insert(const ProjectedScan& scan, int pass) {
     points_.push_back({point.point_m.cast<float>(), cell, static_cast<float>(point.height_m), time,
                        static_cast<float>(scan.tilt_rad), pass, point.height_class});
   }
+  const Eigen::Vector3d& origin = scan.origin_m;
+  refute_older_low_objects(scan, pass);
   // A level ray crossing a cell shows that no tall obstacle stands there (see the options for
   // tilted ones), where it runs near the laser's height (the platform may pitch).
   if (std::abs(scan.tilt_rad) > options_.level_tilt_rad) return;
-  const Eigen::Vector3d& origin = scan.origin_m;
   const double threshold_z = scan.ground_z_m + scan.crossing_height_m;
   const auto free_ray = [&](const Eigen::Vector3d& end, bool ends_in_hit) {
     Eigen::Vector3d stop = end;
@@ -186,6 +192,41 @@ void LayeredGrid::insert(const ProjectedScan& scan, int pass) {
   };
   for (const auto& point : scan.points) free_ray(point.point_m, true);
   for (const auto& end : scan.free_ends_m) free_ray(end, false);
+}
+
+void LayeredGrid::refute_older_low_objects(const ProjectedScan& scan, int pass) {
+  if (tiles_.empty()) return;
+  const Eigen::Vector3d& origin = scan.origin_m;
+  const Eigen::Vector2d origin_xy = origin.head<2>();
+  const auto time = static_cast<float>(scan.timestamp_s);
+  const auto low_ray = [&](const Eigen::Vector3d& end, bool ends_in_hit) {
+    const Eigen::Vector2d end_xy = end.head<2>();
+    const Eigen::Vector2d along = end_xy - origin_xy;
+    const double length2 = along.squaredNorm();
+    if (length2 <= 0.0) return;
+    const Cell end_cell = cell_of(end_xy);
+    traverse_ray(origin_xy, end_xy, options_.resolution_m, [&](const Cell& cell) {
+      if (ends_in_hit && cell == end_cell) return;
+      const LayeredCell* seen = find(cell);
+      if (seen == nullptr || seen->surface_pass < 0 || seen->surface_pass >= pass ||
+          seen->low_hits == 0) {
+        return;
+      }
+      // The ray's height above the ground over the cell's centre.
+      const Eigen::Vector2d center((cell.x + 0.5) * options_.resolution_m,
+                                   (cell.y + 0.5) * options_.resolution_m);
+      const double t = std::clamp((center - origin_xy).dot(along) / length2, 0.0, 1.0);
+      const double height = origin.z() + t * (end.z() - origin.z()) - scan.ground_z_m;
+      if (height > seen->low_top_m - options_.refute_margin_m) return;
+      LayeredCell& value = touch(cell);
+      enter_pass(value.surface_pass, pass, value.low_hits, value.ground_hits);
+      value.low_top_m = 0.0F;
+      increment(value.ground_hits);
+      value.last_seen_s = std::max(value.last_seen_s, time);
+    });
+  };
+  for (const auto& point : scan.points) low_ray(point.point_m, true);
+  for (const auto& end : scan.free_ends_m) low_ray(end, false);
 }
 
 }  // namespace laserslam

@@ -31,6 +31,11 @@ struct LayeredGridOptions {
   // obstacles: a tilted scan's beams run under overhangs such as a table top, and its nearly
   // level side beams only repeat the level scan's rays (which would count a grazed face twice).
   double level_tilt_rad = 0.01;
+  // Repeated passes: a ray of a later pass that runs over a cell lower than the top of the low
+  // object an earlier pass saw there, by at least this margin, shows that object gone (it would
+  // have stopped the ray). Without this a pass would only replace the cells where its beams
+  // end, and a tilted scan's beams reach the ground only on one arc per tilt.
+  double refute_margin_m = 0.03;
 
   template <typename Visitor>
   void visit(Visitor& v) {
@@ -40,6 +45,7 @@ struct LayeredGridOptions {
     v("min_low_object_hits", min_low_object_hits);
     v("obstacle_ratio", obstacle_ratio);
     v("low_object_ratio", low_object_ratio);
+    v("refute_margin_m", refute_margin_m);
   }
   void validate() const;
 };
@@ -57,6 +63,7 @@ struct LayeredCell {
   std::int32_t obstacle_pass = -1;  // -1: never observed
   std::int32_t surface_pass = -1;
   float last_seen_s = 0.0F;  // time of the latest observation of either part
+  float low_top_m = 0.0F;    // highest low-object hit above the ground in surface_pass
   // Per-scan bookkeeping, so that one scan counts at most once per cell and kind.
   std::uint32_t scan_serial = 0;
   std::uint8_t scan_flags = 0;
@@ -65,7 +72,8 @@ struct LayeredCell {
 // The layered lawn map: obstacle, low object, free/mowable, unknown. Repeated passes: evidence
 // carries the index of the pass that produced it, and the first observation of a cell's part
 // in a later pass discards that part's older evidence (per-cell "last pass wins"), so a flower
-// bed that was moved shows at its new place only, wherever the new pass saw the old place.
+// bed that was moved shows at its new place only, wherever the new pass saw the old place: where
+// its beams ended, or where its rays ran lower than the old object's top.
 // Observations from an older pass than the cell's are ignored. Cells live in 32x32 tiles
 // allocated on first touch, so the map grows with the field.
 class LayeredGrid {
@@ -103,6 +111,8 @@ class LayeredGrid {
   using Tile = std::array<LayeredCell, kTileSize * kTileSize>;
   static std::uint64_t tile_key(int tile_x, int tile_y);
   LayeredCell& touch(const Cell& cell);
+  // Rays of `scan` that run lower over a cell than an earlier pass's low object there.
+  void refute_older_low_objects(const ProjectedScan& scan, int pass);
 
   LayeredGridOptions options_;
   std::unordered_map<std::uint64_t, std::unique_ptr<Tile>> tiles_;
