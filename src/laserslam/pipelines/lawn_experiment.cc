@@ -224,6 +224,7 @@ PlacementRun run_placement(const LawnExperimentOptions& options, const Placement
       const ScenarioOptions scenario = lawn_scenario(place, seed, gps, options.range_noise_m);
       const LawnInput input = simulate(scenario);
       for (const int refine : {0, 1}) {
+        if (refine == 1 && !options.refinement_runs) continue;
         LawnJobOptions job = job_for(scenario, options.job);
         job.refine_with_level_scans = refine == 1;
         job.use_tilted_scans = false;
@@ -264,9 +265,11 @@ void report_placement(std::ostringstream& report, Metrics& metrics, const Placem
   for (const auto& row : run.rows) {
     const std::string key = place.name + "_" + key_for(row.gps);
     add_stats(metrics, key + "_table", row.table[0]);
-    add_stats(metrics, key + "_table_refined", row.table[1]);
     add_stats(metrics, key + "_bed", row.bed[0]);
-    add_stats(metrics, key + "_bed_refined", row.bed[1]);
+    if (options.refinement_runs) {
+      add_stats(metrics, key + "_table_refined", row.table[1]);
+      add_stats(metrics, key + "_bed_refined", row.bed[1]);
+    }
   }
   metrics.set(place.name + "_bed_seen_level_only_runs", run.bed_seen_level_only);
   metrics.set(place.name + "_level_only_runs", run.level_only_runs);
@@ -294,7 +297,9 @@ void report_placement(std::ostringstream& report, Metrics& metrics, const Placem
          << "|---|---|---|---|---|\n";
   for (const auto& row : run.rows) {
     report << stats_row(mm(100.0 * row.gps, 0) + " cm", row.table[0]);
-    report << stats_row(mm(100.0 * row.gps, 0) + " cm, refined", row.table[1]);
+    if (options.refinement_runs) {
+      report << stats_row(mm(100.0 * row.gps, 0) + " cm, refined", row.table[1]);
+    }
   }
   report << "\nThe flower bed in level scans alone: an object there in " << run.bed_seen_level_only
          << " of " << run.level_only_runs << " runs (it is lower than the laser).\n\n"
@@ -303,7 +308,9 @@ void report_placement(std::ostringstream& report, Metrics& metrics, const Placem
          << "|---|---|---|---|---|\n";
   for (const auto& row : run.rows) {
     report << stats_row(mm(100.0 * row.gps, 0) + " cm", row.bed[0]);
-    report << stats_row(mm(100.0 * row.gps, 0) + " cm, refined", row.bed[1]);
+    if (options.refinement_runs) {
+      report << stats_row(mm(100.0 * row.gps, 0) + " cm, refined", row.bed[1]);
+    }
   }
   report << "\n";
 }

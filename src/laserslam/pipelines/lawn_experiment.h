@@ -33,6 +33,9 @@ struct LawnExperimentOptions {
   double bed_y_m = 5.0;
   double bed_yaw_deg = 45.0;
   bool scenario_placement = true;
+  // Also run every setting with the station poses refined by matching level scans (slow: the
+  // pairwise matches dominate the experiment's time).
+  bool refinement_runs = true;
   // Part 3: the flower bed's place in a second pass (the first has it at bed_x/y/yaw).
   bool moved_bed_pass = true;
   double moved_bed_x_m = 9.0;
@@ -54,6 +57,7 @@ struct LawnExperimentOptions {
     v("bed_y_m", bed_y_m);
     v("bed_yaw_deg", bed_yaw_deg);
     v("scenario_placement", scenario_placement);
+    v("refinement_runs", refinement_runs);
     v("moved_bed_pass", moved_bed_pass);
     v("moved_bed_x_m", moved_bed_x_m);
     v("moved_bed_y_m", moved_bed_y_m);

@@ -1,0 +1,43 @@
+// The thesis's lawn experiments on the simulator's `lawn` scenario (a short run: two seeds at
+// 2 cm GPS noise, no refinement; bench/lawn_accuracy_runner runs the full sweep).
+#include "laserslam/pipelines/lawn_experiment.h"
+
+#include <gtest/gtest.h>
+
+namespace laserslam {
+namespace {
+
+TEST(LawnExperiment, TableAndFlowerBedSizesOnTheSimulatedLawnForTwoSeeds) {
+  LawnExperimentOptions options;
+  options.seeds = 2;
+  options.gps_noise_m = {0.02};
+  options.scenario_placement = false;
+  options.refinement_runs = false;
+  options.moved_bed_pass = true;
+  const LawnExperimentResult result = run_lawn_experiment(options);
+  const Metrics& m = result.metrics;
+  // Experiment 1, level 2D mapping: the table (1050 × 350 mm) within ±10 mm in both runs.
+  EXPECT_EQ(m.number("seen_gps_2cm_table_found_runs"), 2.0);
+  EXPECT_LE(m.number("seen_gps_2cm_table_worst_error_mm"), 10.0);
+  EXPECT_LE(m.number("seen_gps_2cm_table_center_rms_error_mm"), 30.0);
+  // Experiment 2, with 3D perception: the flower bed (2280 × 1030 mm) within ±15 mm...
+  EXPECT_EQ(m.number("seen_gps_2cm_bed_found_runs"), 2.0);
+  EXPECT_LE(m.number("seen_gps_2cm_bed_worst_error_mm"), 15.0);
+  // ...and nothing at its place in the level scans alone.
+  EXPECT_EQ(m.number("seen_level_only_runs"), 2.0);
+  EXPECT_EQ(m.number("seen_bed_seen_level_only_runs"), 0.0);
+  EXPECT_FALSE(m.contains("seen_gps_2cm_bed_refined_found_runs"));
+  // A second pass with the bed moved: found at the new place only.
+  EXPECT_EQ(m.number("moved_bed_passes"), 2.0);
+  EXPECT_EQ(m.number("moved_bed_found_at_new_place"), 1.0);
+  EXPECT_EQ(m.number("moved_bed_found_at_old_place"), 0.0);
+  EXPECT_LT(m.number("moved_bed_old_footprint_low_cells"),
+            0.05 * m.number("moved_bed_new_footprint_low_cells"));
+  // The report puts the thesis's figures beside ours.
+  EXPECT_NE(result.report_markdown.find("| 1050 × 350 | 1043 × 350 |"), std::string::npos);
+  EXPECT_NE(result.report_markdown.find("| 2280 × 1030 | 2265 × 1014 |"), std::string::npos);
+  EXPECT_EQ(result.images.size(), 3U);  // level, tilted, moved bed
+}
+
+}  // namespace
+}  // namespace laserslam
