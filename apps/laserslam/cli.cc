@@ -30,6 +30,16 @@ void LogTopicArguments::apply(LogSourceOptions& options) const {
   if (!imu_topic.empty()) options.imu_topic = imu_topic;
 }
 
+CLI::App& experiment_command(CLI::App& app) {
+  for (CLI::App* sub : app.get_subcommands({})) {
+    if (sub->get_name() == "experiment") return *sub;
+  }
+  CLI::App* experiment =
+      app.add_subcommand("experiment", "Reproduce a paper's experiments (reports, PNGs, metrics)");
+  experiment->require_subcommand(1);
+  return *experiment;
+}
+
 double monotonic_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }

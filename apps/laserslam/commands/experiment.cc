@@ -56,11 +56,6 @@ void add_headslam_experiment(CLI::App& experiment) {
 
 }  // namespace
 
-void add_experiment_command(CLI::App& app) {
-  CLI::App* experiment = app.add_subcommand(
-      "experiment", "Regenerate a paper's experiments as a report (see 'experiment --help')");
-  experiment->require_subcommand(1);
-  add_headslam_experiment(*experiment);
-}
+void add_experiment_command(CLI::App& app) { add_headslam_experiment(experiment_command(app)); }
 
 }  // namespace laserslam::cli

@@ -56,6 +56,8 @@ class CarmenReader : public MeasurementSource {
   std::optional<Measurement> next() override;
   double fraction_consumed() const override { return lines_.fraction_consumed(); }
   std::string name() const override { return lines_.path(); }
+  // Line of the measurement next() returned last (1-based), for messages about it.
+  std::size_t line_number() const { return lines_.line_number(); }
 
   const CarmenStatistics& statistics() const { return statistics_; }
   // Line of the measurement last returned by next(), for error messages of later stages.
