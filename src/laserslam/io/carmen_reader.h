@@ -60,8 +60,6 @@ class CarmenReader : public MeasurementSource {
   std::size_t line_number() const { return lines_.line_number(); }
 
   const CarmenStatistics& statistics() const { return statistics_; }
-  // Line of the measurement last returned by next(), for error messages of later stages.
-  std::size_t line_number() const { return lines_.line_number(); }
   const std::map<std::string, std::string>& parameters() const { return parameters_; }
 
  private:
