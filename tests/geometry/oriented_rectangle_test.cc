@@ -30,7 +30,7 @@ TEST(ConvexHull, SquareWithInteriorAndCollinearPoints) {
   const std::vector<Eigen::Vector2d> points = {{0, 0},     {1, 0},     {0.5, 0}, {1, 1}, {0, 1},
                                                {0.5, 0.5}, {0.2, 0.7}, {1, 0.5}, {0, 0}};
   const Polygon2 hull = convex_hull(points);
-  ASSERT_EQ(hull.size(), 4U);                   // collinear and repeated points dropped
+  ASSERT_EQ(hull.size(), 4U);                          // collinear and repeated points dropped
   EXPECT_NEAR(signed_polygon_area(hull), 1.0, 1e-12);  // counter-clockwise: positive
 }
 

@@ -121,7 +121,7 @@ TEST(DistanceField, CopiesShareTilesUntilOneOfThemWrites) {
   EXPECT_GT(copy.unique_tile_bytes(), 0U);
   // Distance codes and nearest-obstacle offsets of the (at most 4) tiles around the obstacle.
   EXPECT_LE(copy.unique_tile_bytes(), 4 * (sizeof(TiledLayer<DistanceField::Code>::Tile) +
-                                          sizeof(TiledLayer<std::uint16_t>::Tile)))
+                                           sizeof(TiledLayer<std::uint16_t>::Tile)))
       << "only the tiles around the new obstacle are copied";
   EXPECT_NE(copy.code({5, 6}), field.code({5, 6}));
   // Re-adding an obstacle that changes nothing copies nothing.
