@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 
 #include "laserslam/common/validate.h"
 
@@ -13,7 +14,7 @@ namespace {
 // [0, pi) (6 bits) into 16 bits; 0 means none seen.
 constexpr int kSurfaceSteps = 32;
 constexpr int kNormalSteps = 64;
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 // Each new hit moves a surface a quarter of the way towards it (a running mean of about the
 // last seven hits, so that a wall seen again and again settles where its hits are).
 constexpr double kSurfaceGain = 0.25;

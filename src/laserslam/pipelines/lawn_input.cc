@@ -39,6 +39,21 @@ std::string seconds(double value) {
   return text;
 }
 
+// Sorts one measurement into the lawn job's streams; `where` and `line` locate a scan for the
+// errors of later stages.
+void add_measurement(Measurement measurement, const std::string& where, std::size_t line,
+                     LawnInput& input, std::vector<StampedTilt>& tilts) {
+  if (auto* scan = std::get_if<LaserScan>(&measurement)) {
+    input.scans.push_back({std::move(*scan), std::nullopt, where, line});
+  } else if (const auto* gimbal = std::get_if<GimbalState>(&measurement)) {
+    tilts.push_back({gimbal->timestamp_s, gimbal->tilt_rad});
+  } else if (const auto* fix = std::get_if<GpsFix>(&measurement)) {
+    input.fixes.push_back(*fix);
+  } else if (const auto* imu = std::get_if<ImuSample>(&measurement)) {
+    input.imu.push_back(*imu);
+  }
+}
+
 }  // namespace
 
 void LawnInputOptions::validate() const {
@@ -81,16 +96,7 @@ LawnInput read_lawn_input(const std::filesystem::path& directory, const LawnInpu
             "time goes backwards: t=" + seconds(t) + " after t=" + seconds(previous->second));
       }
       last_time[type] = t;
-      if (auto* scan = std::get_if<LaserScan>(&*measurement)) {
-        input.scans.push_back(
-            {std::move(*scan), std::nullopt, file.string(), reader.line_number()});
-      } else if (const auto* gimbal = std::get_if<GimbalState>(&*measurement)) {
-        tilts.push_back({gimbal->timestamp_s, gimbal->tilt_rad});
-      } else if (const auto* fix = std::get_if<GpsFix>(&*measurement)) {
-        input.fixes.push_back(*fix);
-      } else if (const auto* imu = std::get_if<ImuSample>(&*measurement)) {
-        input.imu.push_back(*imu);
-      }
+      add_measurement(std::move(*measurement), file.string(), reader.line_number(), input, tilts);
     }
   }
   if (input.scans.empty()) throw InputError(laser_path.string(), 0, "", "log holds no laser scans");
@@ -103,16 +109,9 @@ LawnInput collect_lawn_input(MeasurementSource& source) {
   input.scans_name = source.name();
   std::vector<StampedTilt> tilts;
   while (auto measurement = source.next()) {
-    if (auto* scan = std::get_if<LaserScan>(&*measurement)) {
-      input.scans.push_back(
-          {std::move(*scan), std::nullopt, source.name(), input.scans.size() + 1});
-    } else if (const auto* gimbal = std::get_if<GimbalState>(&*measurement)) {
-      tilts.push_back({gimbal->timestamp_s, gimbal->tilt_rad});
-    } else if (const auto* fix = std::get_if<GpsFix>(&*measurement)) {
-      input.fixes.push_back(*fix);
-    } else if (const auto* imu = std::get_if<ImuSample>(&*measurement)) {
-      input.imu.push_back(*imu);
-    }
+    const bool is_scan = std::holds_alternative<LaserScan>(*measurement);
+    add_measurement(std::move(*measurement), source.name(), is_scan ? input.scans.size() + 1 : 0,
+                    input, tilts);
   }
   if (input.scans.empty()) throw InputError(source.name(), 0, "", "source holds no laser scans");
   assign_tilts(input, tilts);
