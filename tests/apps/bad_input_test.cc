@@ -170,6 +170,7 @@ TEST_P(BadInput, OneClearLineNonZeroExitNoOutput) {
   TemporaryDirectory dir;
   const auto arguments = c.setup(dir);
   const auto before = testing::list_files(dir.path());
+  const bool out_existed = std::filesystem::exists(dir / "out");
   const auto result = run_cli(arguments);
   EXPECT_EQ(result.exit_code, c.exit_code) << c.name << ": " << result.error;
   const std::string expected = with_dir(c.message, dir);
@@ -181,6 +182,8 @@ TEST_P(BadInput, OneClearLineNonZeroExitNoOutput) {
   }
   EXPECT_EQ(std::count(result.error.begin(), result.error.end(), '\n'), 1) << "one line";
   EXPECT_EQ(testing::list_files(dir.path()), before) << c.name << ": no output file left behind";
+  EXPECT_EQ(std::filesystem::exists(dir / "out"), out_existed)
+      << c.name << ": no empty output folder left behind";
 }
 
 INSTANTIATE_TEST_SUITE_P(Table, BadInput, ::testing::Range<std::size_t>(0, cases().size()),

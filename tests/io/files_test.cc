@@ -37,6 +37,37 @@ TEST(AtomicFile, UnwritableFolderIsAnOutputError) {
   EXPECT_THROW(prepare_output_directory(dir / "file" / "out"), OutputError);
 }
 
+TEST(OutputDirectory, AFailedJobLeavesNoEmptyFolderBehind) {
+  TemporaryDirectory dir;
+  const auto out = dir / "runs" / "first";
+  try {
+    const OutputDirectory output(out);
+    EXPECT_TRUE(std::filesystem::is_directory(out));
+    throw InputError("log.txt", 3, "range", "not a number");
+  } catch (const InputError&) {
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "runs"));
+}
+
+TEST(OutputDirectory, KeepsFoldersThatSucceededExistedOrHoldFiles) {
+  TemporaryDirectory dir;
+  { const OutputDirectory output(dir / "done"); }
+  EXPECT_TRUE(std::filesystem::is_directory(dir / "done"));
+  try {
+    const OutputDirectory output(dir / "done");
+    throw InputError("log.txt", 1, "type", "unknown");
+  } catch (const InputError&) {
+  }
+  EXPECT_TRUE(std::filesystem::is_directory(dir / "done"));
+  try {
+    const OutputDirectory output(dir / "partial" / "out");
+    testing::write_text_file(dir / "partial" / "out" / "kept.txt", "x");
+    throw InputError("log.txt", 1, "type", "unknown");
+  } catch (const InputError&) {
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir / "partial" / "out" / "kept.txt"));
+}
+
 TEST(ImageFiles, PgmAndPngRoundTrip) {
   TemporaryDirectory dir;
   GrayImage image(5, 3, 7);

@@ -97,7 +97,7 @@ void add_eval_command(CLI::App& app) {
     arguments->topics.apply(options.reference.log);
     options.validate();
     EvalJobInputs inputs{arguments->trajectory, arguments->relations, arguments->reference};
-    prepare_output_directory(arguments->out);
+    const OutputDirectory output_directory(arguments->out);
     const EvalJobResult result = run_eval_job(inputs, options);
     write_eval_outputs(arguments->out, result);
     if (!arguments->quiet) print_report(result);

@@ -72,7 +72,7 @@ void add_fastslam_command(CLI::App& app) {
     LogSourceOptions log_options;
     log_options.carmen.skip_bad_lines = arguments->skip_bad_lines;
     auto source = open_log(arguments->log, log_options);
-    prepare_output_directory(arguments->out);
+    const OutputDirectory output_directory(arguments->out);
     ProgressReporter progress("fastslam", "scans", !arguments->quiet);
     const FastSlamJobResult result =
         run_fastslam_job(*source, options, truth ? &*truth : nullptr, progress.callback());

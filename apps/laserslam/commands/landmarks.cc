@@ -1,5 +1,6 @@
 // laserslam landmarks --log FILE [--out DIR]: CSS corners and poles of every scan of a log.
 #include <cstdio>
+#include <optional>
 
 #include "cli.h"
 #include "commands.h"
@@ -37,7 +38,8 @@ void add_landmarks_command(CLI::App& app) {
     LogSourceOptions log_options;
     log_options.carmen.skip_bad_lines = arguments->skip_bad_lines;
     auto source = open_log(arguments->log, log_options);
-    if (!arguments->out.empty()) prepare_output_directory(arguments->out);
+    std::optional<OutputDirectory> output_directory;
+    if (!arguments->out.empty()) output_directory.emplace(arguments->out);
     ProgressReporter progress("landmarks", "scans", !arguments->quiet);
     const LandmarksJobResult result = run_landmarks_job(*source, options, progress.callback());
     progress.finish();

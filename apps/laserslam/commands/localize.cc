@@ -59,7 +59,7 @@ void add_localize_command(CLI::App& app) {
           Pose2(arguments->initial_pose[0], arguments->initial_pose[1], arguments->initial_pose[2]);
     }
     auto source = open_log(arguments->log);
-    prepare_output_directory(arguments->out);
+    const OutputDirectory output_directory(arguments->out);
     ProgressReporter progress("localize", "scans", !arguments->quiet);
     LocalizeJobResult result =
         run_localize_job(*source, map, options, initial, progress.callback());

@@ -53,7 +53,7 @@ void add_map_command(CLI::App& app) {
     log_options.carmen.range_max_override_m = arguments->range_max_m;
     arguments->topics.apply(log_options);
     auto source = open_log(arguments->log, log_options);
-    prepare_output_directory(arguments->out);
+    const OutputDirectory output_directory(arguments->out);
     ProgressReporter progress("mapping", "scans", !arguments->quiet);
     MapJobResult result = run_map_job(*source, options, progress.callback());
     progress.finish();

@@ -94,7 +94,7 @@ void add_navigate_command(CLI::App& app) {
               : " goal " + format_point(task.goal);
       throw CommandFailed(kTaskFailed, std::string(describe(check.status)) + ":" + where);
     }
-    prepare_output_directory(arguments->out);
+    const OutputDirectory output_directory(arguments->out);
     ProgressReporter progress("navigating", "cycles", !arguments->quiet);
     const NavigationRunResult result =
         run_navigation(scenario, site, task, options, progress.callback());

@@ -102,7 +102,7 @@ void add_sim_command(CLI::App& app) {
       return;
     }
     ScenarioRun run = make_scenario(options);
-    prepare_output_directory(arguments->out);
+    const OutputDirectory output_directory(arguments->out);
     ProgressReporter progress("simulating " + options.scenario, "scans", !arguments->quiet);
     const ScenarioOutput output = write_scenario(run, arguments->out, progress.callback());
     progress.finish();

@@ -89,7 +89,7 @@ void add_slam_command(CLI::App& app) {
       return std::make_unique<StatisticsKeeper>(open_log(log, log_options), bad_lines);
     };
     open();  // fails early on a missing or unreadable log
-    prepare_output_directory(arguments->out);
+    const OutputDirectory output_directory(arguments->out);
     ProgressReporter progress("slam", "scans", !arguments->quiet);
     SlamJobResult result = run_slam_job(open, options, resume, progress.callback());
     progress.finish();

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <exception>
 #include <string>
 #include <system_error>
 
@@ -70,6 +71,42 @@ void prepare_output_directory(const std::filesystem::path& directory) {
     if (!stream) throw OutputError(directory.string(), "output folder is not writable");
   }
   std::filesystem::remove(probe, error);
+}
+
+namespace {
+
+// The folders create_directories() will have to make for `directory`, innermost first.
+std::vector<std::filesystem::path> missing_folders(const std::filesystem::path& directory) {
+  std::vector<std::filesystem::path> missing;
+  std::error_code error;
+  std::filesystem::path start = std::filesystem::absolute(directory, error).lexically_normal();
+  if (start.has_parent_path() && start.filename().empty()) start = start.parent_path();
+  for (std::filesystem::path folder = start;
+       !error && !folder.empty() && !std::filesystem::exists(folder, error);
+       folder = folder.parent_path()) {
+    missing.push_back(folder);
+    if (folder == folder.parent_path()) break;
+  }
+  return missing;
+}
+
+}  // namespace
+
+OutputDirectory::OutputDirectory(std::filesystem::path directory)
+    : directory_(std::move(directory)),
+      created_(missing_folders(directory_)),
+      uncaught_exceptions_at_start_(std::uncaught_exceptions()) {
+  prepare_output_directory(directory_);
+}
+
+OutputDirectory::~OutputDirectory() {
+  if (std::uncaught_exceptions() <= uncaught_exceptions_at_start_) return;
+  for (const std::filesystem::path& folder : created_) {
+    std::error_code error;
+    if (!std::filesystem::is_empty(folder, error) || error) return;
+    std::filesystem::remove(folder, error);
+    if (error) return;
+  }
 }
 
 }  // namespace laserslam

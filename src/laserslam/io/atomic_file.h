@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string_view>
+#include <vector>
 
 namespace laserslam {
 
@@ -32,5 +33,24 @@ void write_file_atomically(const std::filesystem::path& target, std::string_view
 // Creates `directory` (and parents) and checks that files can be written in it, so that a job
 // fails before its work, not after. Throws OutputError.
 void prepare_output_directory(const std::filesystem::path& directory);
+
+// An output folder for one job: prepared like prepare_output_directory() on construction. If the
+// job fails (the guard is destroyed while an exception unwinds) and the folders it created are
+// still empty, they are removed again, so a rejected input leaves no empty output folder behind.
+// A folder that existed before, or that holds anything, is never touched.
+class OutputDirectory {
+ public:
+  explicit OutputDirectory(std::filesystem::path directory);
+  ~OutputDirectory();
+  OutputDirectory(const OutputDirectory&) = delete;
+  OutputDirectory& operator=(const OutputDirectory&) = delete;
+
+  const std::filesystem::path& path() const { return directory_; }
+
+ private:
+  std::filesystem::path directory_;
+  std::vector<std::filesystem::path> created_;  // innermost first
+  int uncaught_exceptions_at_start_;
+};
 
 }  // namespace laserslam
