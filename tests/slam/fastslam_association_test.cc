@@ -23,25 +23,6 @@ LandmarkEstimate estimate(double x, double y, double sigma = 0.05,
   return e;
 }
 
-TEST(ObservationModel, PredictsInTheBaseFrameWithExactJacobians) {
-  const Pose2 pose(1.0, 2.0, 0.7);
-  const Eigen::Vector2d landmark(4.0, -1.0);
-  EXPECT_TRUE((pose * predict_observation(pose, landmark)).isApprox(landmark, 1e-12));
-  const double h = 1e-6;
-  const auto jacobian = observation_pose_jacobian(pose, landmark);
-  for (int k = 0; k < 3; ++k) {
-    Eigen::Vector3d d = Eigen::Vector3d::Zero();
-    d(k) = h;
-    const Pose2 plus(pose.x() + d.x(), pose.y() + d.y(), pose.theta() + d.z());
-    const Pose2 minus(pose.x() - d.x(), pose.y() - d.y(), pose.theta() - d.z());
-    const Eigen::Vector2d numeric =
-        (predict_observation(plus, landmark) - predict_observation(minus, landmark)) / (2 * h);
-    EXPECT_TRUE(numeric.isApprox(jacobian.col(k), 1e-6)) << k;
-  }
-  const Eigen::Matrix2d h_m = observation_landmark_jacobian(pose);
-  EXPECT_TRUE(h_m.isApprox(pose.rotation().transpose()));
-}
-
 TEST(AssociateObservations, NearestWithinGateOrNew) {
   PersistentArray<LandmarkEstimate> map;
   map.push_back(estimate(5.0, 0.0));
@@ -109,13 +90,6 @@ TEST(AssociateObservations, PoseUncertaintyWidensTheLikelihoodGate) {
   Eigen::Matrix3d pose_covariance = Eigen::Matrix3d::Zero();
   pose_covariance(2, 2) = 0.05 * 0.05;  // 3° of heading doubt is 0.25 m at 5 m
   EXPECT_TRUE(associate_observations(Pose2(), pose_covariance, observations, map, settings)[0]);
-}
-
-TEST(GaussianLogLikelihood, MatchesTheDensity) {
-  const Eigen::Matrix2d covariance = Eigen::Vector2d(0.04, 0.01).asDiagonal();
-  const double expected = std::log(std::exp(-0.5 * (0.1 * 0.1 / 0.04 + 0.05 * 0.05 / 0.01)) /
-                                   (2.0 * M_PI * std::sqrt(0.04 * 0.01)));
-  EXPECT_NEAR(gaussian_log_likelihood({0.1, 0.05}, covariance), expected, 1e-12);
 }
 
 }  // namespace

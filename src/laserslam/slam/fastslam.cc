@@ -11,6 +11,7 @@
 
 #include "laserslam/common/validate.h"
 #include "laserslam/geometry/angle.h"
+#include "laserslam/slam/fastslam2_proposal.h"
 #include "laserslam/slam/fastslam_association.h"
 
 namespace laserslam {
@@ -32,51 +33,6 @@ void FastSlamOptions::validate() const {
   require_non_negative(update_min_rotation_deg, "update_min_rotation_deg");
 }
 
-std::vector<Landmark> to_base_frame(const std::vector<Landmark>& in_laser,
-                                    const Pose2& laser_offset) {
-  std::vector<Landmark> in_base = in_laser;
-  const Eigen::Matrix2d rotation = laser_offset.rotation();
-  for (Landmark& landmark : in_base) {
-    landmark.position_m = laser_offset * landmark.position_m;
-    landmark.covariance = rotation * landmark.covariance * rotation.transpose();
-  }
-  return in_base;
-}
-
-SensorView SensorView::of(const LaserScan& scan) {
-  SensorView view;
-  view.laser_offset = scan.laser_offset;
-  view.angle_min_rad = scan.angle_min_rad;
-  view.angle_max_rad = scan.angle_max_rad();
-  view.angle_increment_rad = scan.angle_increment_rad;
-  view.max_range_m = scan.range_max_m;
-  view.ranges_m = scan.ranges_m;
-  for (float& range : view.ranges_m) {
-    if (!is_hit_range(range, scan.range_min_m, scan.range_max_m)) {
-      range = static_cast<float>(scan.range_max_m);  // a no-return saw free space
-    }
-  }
-  return view;
-}
-
-bool SensorView::sees(const Pose2& pose, const Eigen::Vector2d& point, double range_margin_m,
-                      double occlusion_margin_m, double max_range_limit_m) const {
-  const Eigen::Vector2d in_laser = (pose * laser_offset).inverse() * point;
-  const double range = in_laser.norm();
-  if (range > std::min(max_range_m, max_range_limit_m) - range_margin_m || range < 0.3)
-    return false;
-  const double bearing = std::atan2(in_laser.y(), in_laser.x());
-  if (bearing < angle_min_rad || bearing > angle_max_rad) return false;
-  if (ranges_m.empty() || !(angle_increment_rad > 0.0)) return true;
-  // Occluded when the beams around the bearing ended well before the landmark.
-  const auto beam = static_cast<long>(std::lround((bearing - angle_min_rad) / angle_increment_rad));
-  for (long b = beam - 1; b <= beam + 1; ++b) {
-    if (b < 0 || b >= static_cast<long>(ranges_m.size())) continue;
-    if (ranges_m[static_cast<std::size_t>(b)] < range - occlusion_margin_m) return false;
-  }
-  return true;
-}
-
 namespace {
 
 // Stream numbers: particle i at step k, and the resampling draw of step k.
@@ -85,37 +41,6 @@ std::uint64_t particle_stream(std::size_t step, std::size_t particle) {
 }
 std::uint64_t resampling_stream(std::size_t step) {
   return (static_cast<std::uint64_t>(step) << 20U) + ((1U << 20U) - 1U);
-}
-
-// Kalman update of one landmark EKF with an observation made from `pose` (Joseph form: keeps
-// the covariance symmetric positive definite).
-void update_landmark(LandmarkEstimate& landmark, const Pose2& pose, const Landmark& observation) {
-  const Eigen::Matrix2d h = observation_landmark_jacobian(pose);
-  const Eigen::Matrix2d s = h * landmark.covariance * h.transpose() + observation.covariance;
-  const Eigen::Matrix2d gain = landmark.covariance * h.transpose() * s.inverse();
-  const Eigen::Vector2d innovation =
-      observation.position_m - predict_observation(pose, landmark.mean);
-  landmark.mean += gain * innovation;
-  const Eigen::Matrix2d i_kh = Eigen::Matrix2d::Identity() - gain * h;
-  landmark.covariance = i_kh * landmark.covariance * i_kh.transpose() +
-                        gain * observation.covariance * gain.transpose();
-  landmark.covariance = 0.5 * (landmark.covariance + landmark.covariance.transpose());
-}
-
-LandmarkEstimate new_landmark(const Pose2& pose, const Landmark& observation) {
-  LandmarkEstimate landmark;
-  landmark.kind = observation.kind;
-  landmark.mean = pose * observation.position_m;
-  const Eigen::Matrix2d rotation = pose.rotation();
-  landmark.covariance = rotation * observation.covariance * rotation.transpose();
-  landmark.hits = 1;
-  return landmark;
-}
-
-// log p0: the likelihood of an observation at the edge of the gate.
-double new_landmark_log_likelihood(const Landmark& observation, double gate) {
-  return -0.5 * gate * gate - std::log(2.0 * std::numbers::pi) -
-         0.5 * std::log(std::max(observation.covariance.determinant(), 1e-300));
 }
 
 }  // namespace
@@ -194,73 +119,30 @@ FastSlam::ParticleUpdate FastSlam::update_particle(FastSlamParticle& particle, c
     prior += Eigen::Vector3d(1e-6, 1e-6, 1e-6).asDiagonal();
     matches = associate_observations(predicted, prior + spread, observations, particle.landmarks,
                                      settings);
-    // The proposal's mean and covariance: the MAP pose under the motion prior and all matched
-    // observations, by Gauss-Newton (an iterated EKF): a single linearisation at the predicted
-    // pose is poor when the prior's heading doubt is large, and sequential updates freeze the
-    // covariance before the mean has converged.
-    std::vector<std::size_t> matched;
+    std::vector<MatchedObservation> matched;
     for (std::size_t i = 0; i < observations.size(); ++i) {
-      if (matches[i]) matched.push_back(i);
+      if (matches[i]) matched.push_back({&observations[i], &particle.landmarks[*matches[i]]});
     }
-    const bool any_match = !matched.empty();
-    const Eigen::Vector3d prior_mean(predicted.x(), predicted.y(), predicted.theta());
-    Eigen::Vector3d mean = prior_mean;
-    Eigen::Matrix3d covariance = prior;
-    const Eigen::Matrix3d prior_information =
-        (prior + Eigen::Matrix3d::Identity() * 1e-12).inverse();
-    for (int iteration = 0; any_match && iteration < 5; ++iteration) {
-      const Pose2 at(mean.x(), mean.y(), mean.z());
-      Eigen::Matrix3d information = prior_information;
-      Eigen::Vector3d gradient = prior_information * (prior_mean - mean);
-      gradient.z() = prior_information.row(2).dot(
-          Eigen::Vector3d(prior_mean.x() - mean.x(), prior_mean.y() - mean.y(),
-                          normalize_angle(prior_mean.z() - mean.z())));
-      for (const std::size_t i : matched) {
-        const LandmarkEstimate& landmark = particle.landmarks[*matches[i]];
-        const Eigen::Matrix<double, 2, 3> h_x = observation_pose_jacobian(at, landmark.mean);
-        const Eigen::Matrix2d h_m = observation_landmark_jacobian(at);
-        const Eigen::Matrix2d s_inverse =
-            (h_m * landmark.covariance * h_m.transpose() + observations[i].covariance).inverse();
-        information += h_x.transpose() * s_inverse * h_x;
-        gradient += h_x.transpose() * s_inverse *
-                    (observations[i].position_m - predict_observation(at, landmark.mean));
-      }
-      covariance = information.inverse();
-      const Eigen::Vector3d step = covariance * gradient;
-      mean += step;
-      if (step.head<2>().norm() < 1e-6 && std::abs(step.z()) < 1e-7) break;
-    }
-    covariance = 0.5 * (covariance + covariance.transpose());
-    for (const std::size_t i : matched) {
-      // Weight: the observation under the prior prediction (Montemerlo et al. 2003, eq. 22).
-      const LandmarkEstimate& landmark = particle.landmarks[*matches[i]];
-      const Eigen::Matrix<double, 2, 3> h_prior =
-          observation_pose_jacobian(predicted, landmark.mean);
-      const Eigen::Matrix2d h_m_prior = observation_landmark_jacobian(predicted);
-      const Eigen::Matrix2d l = h_prior * prior * h_prior.transpose() +
-                                h_m_prior * landmark.covariance * h_m_prior.transpose() +
-                                observations[i].covariance;
-      particle.log_weight += gaussian_log_likelihood(
-          observations[i].position_m - predict_observation(predicted, landmark.mean), l);
-    }
-    if (any_match) {
-      const Eigen::LLT<Eigen::Matrix3d> cholesky(covariance + Eigen::Matrix3d::Identity() * 1e-12);
+    if (!matched.empty()) {
+      const LandmarkPoseProposal proposal = landmark_pose_proposal(predicted, prior, matched);
+      particle.log_weight += proposal.log_weight;
+      const Eigen::LLT<Eigen::Matrix3d> cholesky(proposal.covariance +
+                                                 Eigen::Matrix3d::Identity() * 1e-12);
       const Eigen::Vector3d noise(standard_normal(rng), standard_normal(rng), standard_normal(rng));
-      const Eigen::Vector3d sample = mean + Eigen::Matrix3d(cholesky.matrixL()) * noise;
+      const Eigen::Vector3d sample = proposal.mean + Eigen::Matrix3d(cholesky.matrixL()) * noise;
       particle.pose = Pose2(sample.x(), sample.y(), normalize_angle(sample.z()));
     } else {
       particle.pose = motion_.sample(particle.pose, delta, rng);
     }
   }
-
   // Landmark updates at the particle's (sampled) pose, new landmarks, and misses.
   std::vector<bool> observed(particle.landmarks.size(), false);
   std::vector<std::size_t> touched;
   for (std::size_t i = 0; i < observations.size(); ++i) {
     touched.push_back(matches[i] ? *matches[i] : particle.landmarks.size());
     if (matches[i]) {
-      LandmarkEstimate landmark = particle.landmarks[*matches[i]];
-      update_landmark(landmark, particle.pose, observations[i]);
+      LandmarkEstimate landmark =
+          update_landmark(particle.landmarks[*matches[i]], particle.pose, observations[i]);
       ++landmark.hits;
       observed[*matches[i]] = true;
       particle.landmarks.set(*matches[i], landmark);
@@ -268,36 +150,42 @@ FastSlam::ParticleUpdate FastSlam::update_particle(FastSlamParticle& particle, c
     } else {
       particle.log_weight +=
           new_landmark_log_likelihood(observations[i], options_.mahalanobis_gate);
-      particle.landmarks.push_back(new_landmark(particle.pose, observations[i]));
+      particle.landmarks.push_back(initialize_landmark(particle.pose, observations[i]));
       ++particle.alive_landmarks;
       ++result.created;
     }
   }
-  if (options_.misses_to_remove > 0) {
-    std::vector<std::size_t> missed;
-    particle.landmarks.for_each([&](std::size_t j, const LandmarkEstimate& landmark) {
-      if (j >= observed.size() || observed[j] || !landmark.alive) return;
-      if (landmark.hits >= options_.min_hits_to_keep) return;
-      if (view.sees(particle.pose, landmark.mean, options_.visibility_margin_m,
-                    options_.occlusion_margin_m, options_.max_observation_range_m)) {
-        missed.push_back(j);
-      }
-    });
-    for (const std::size_t j : missed) {
-      LandmarkEstimate landmark = particle.landmarks[j];
-      ++landmark.misses;
-      if (landmark.misses >= options_.misses_to_remove) {
-        landmark.alive = false;
-        --particle.alive_landmarks;
-        ++result.removed;
-      }
-      particle.landmarks.set(j, landmark);
-    }
-  }
+  result.removed = remove_missed(particle, observed, view);
   result.merged = merge_duplicates(particle, touched);
   particle.path = std::make_shared<const FastSlamParticle::PathNode>(
       FastSlamParticle::PathNode{{timestamp_s, particle.pose}, particle.path});
   return result;
+}
+
+std::size_t FastSlam::remove_missed(FastSlamParticle& particle, const std::vector<bool>& observed,
+                                    const SensorView& view) const {
+  if (options_.misses_to_remove <= 0) return 0;
+  std::vector<std::size_t> missed;
+  particle.landmarks.for_each([&](std::size_t j, const LandmarkEstimate& landmark) {
+    if (j >= observed.size() || observed[j] || !landmark.alive) return;
+    if (landmark.hits >= options_.min_hits_to_keep) return;
+    if (view.sees(particle.pose, landmark.mean, options_.visibility_margin_m,
+                  options_.occlusion_margin_m, options_.max_observation_range_m)) {
+      missed.push_back(j);
+    }
+  });
+  std::size_t removed = 0;
+  for (const std::size_t j : missed) {
+    LandmarkEstimate landmark = particle.landmarks[j];
+    ++landmark.misses;
+    if (landmark.misses >= options_.misses_to_remove) {
+      landmark.alive = false;
+      --particle.alive_landmarks;
+      ++removed;
+    }
+    particle.landmarks.set(j, landmark);
+  }
+  return removed;
 }
 
 std::size_t FastSlam::merge_duplicates(FastSlamParticle& particle,

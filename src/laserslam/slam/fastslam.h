@@ -13,7 +13,9 @@
 #include "laserslam/landmarks/landmark.h"
 #include "laserslam/sensors/laser_scan.h"
 #include "laserslam/slam/fastslam_motion_model.h"
+#include "laserslam/slam/landmark_ekf.h"
 #include "laserslam/slam/persistent_array.h"
+#include "laserslam/slam/sensor_view.h"
 
 namespace laserslam {
 
@@ -100,37 +102,6 @@ struct FastSlamOptions {
   void validate() const;
 };
 
-// One landmark's EKF in one particle (map frame).
-struct LandmarkEstimate {
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();
-  LandmarkKind kind = LandmarkKind::kCorner;
-  int hits = 0;
-  int misses = 0;
-  bool alive = true;
-};
-
-// Where the laser could see at one scan, for the "expected but not observed" count: the field of
-// view and, when `ranges_m` is given, how far each beam got (a landmark behind a nearer hit is
-// occluded, not missed).
-struct SensorView {
-  Pose2 laser_offset;  // base → laser
-  double angle_min_rad = -2.356;
-  double angle_max_rad = 2.356;
-  double angle_increment_rad = 0.0;  // of ranges_m
-  double max_range_m = 18.0;
-  std::vector<float> ranges_m;  // empty: no occlusion test
-
-  static SensorView of(const LaserScan& scan);
-  // Whether a landmark at `point` (map frame) would be seen from base pose `pose`.
-  bool sees(const Pose2& pose, const Eigen::Vector2d& point, double range_margin_m,
-            double occlusion_margin_m, double max_range_limit_m) const;
-};
-
-// Landmarks extracted in the laser frame, moved to the base frame.
-std::vector<Landmark> to_base_frame(const std::vector<Landmark>& in_laser,
-                                    const Pose2& laser_offset);
-
 struct FastSlamParticle {
   struct PathNode {
     StampedPose2 pose;
@@ -189,6 +160,10 @@ class FastSlam {
     std::size_t removed = 0;
     std::size_t merged = 0;
   };
+  // Counts a miss for each tentative landmark the view should have seen but was not observed,
+  // and removes those missed misses_to_remove times. Returns how many were removed.
+  std::size_t remove_missed(FastSlamParticle& particle, const std::vector<bool>& observed,
+                            const SensorView& view) const;
   std::size_t merge_duplicates(FastSlamParticle& particle,
                                const std::vector<std::size_t>& touched) const;
   // The pose a particle moves to before its update (1.0: a sample of the motion model; 2.0: the

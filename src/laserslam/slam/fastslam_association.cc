@@ -7,33 +7,6 @@
 
 namespace laserslam {
 
-Eigen::Vector2d predict_observation(const Pose2& pose, const Eigen::Vector2d& landmark) {
-  return pose.rotation().transpose() * (landmark - pose.translation());
-}
-
-Eigen::Matrix2d observation_landmark_jacobian(const Pose2& pose) {
-  return pose.rotation().transpose();
-}
-
-Eigen::Matrix<double, 2, 3> observation_pose_jacobian(const Pose2& pose,
-                                                      const Eigen::Vector2d& landmark) {
-  const double c = std::cos(pose.theta());
-  const double s = std::sin(pose.theta());
-  const Eigen::Vector2d d = landmark - pose.translation();
-  Eigen::Matrix<double, 2, 3> jacobian;
-  // ∂/∂t = −R(θ)ᵀ; ∂/∂θ of R(θ)ᵀ d = [−s c; −c −s] d.
-  jacobian << -c, -s, -s * d.x() + c * d.y(), s, -c, -c * d.x() - s * d.y();
-  return jacobian;
-}
-
-double gaussian_log_likelihood(const Eigen::Vector2d& innovation,
-                               const Eigen::Matrix2d& covariance) {
-  const double determinant = covariance.determinant();
-  if (!(determinant > 0.0)) return -1e300;
-  return -0.5 * innovation.dot(covariance.inverse() * innovation) -
-         std::log(2.0 * std::numbers::pi) - 0.5 * std::log(determinant);
-}
-
 std::vector<std::optional<std::size_t>> associate_observations(
     const Pose2& pose, const Eigen::Matrix3d& pose_covariance,
     const std::vector<Landmark>& observations, const PersistentArray<LandmarkEstimate>& landmarks,

@@ -8,19 +8,9 @@
 #include "laserslam/geometry/pose2.h"
 #include "laserslam/landmarks/landmark.h"
 #include "laserslam/slam/fastslam.h"
+#include "laserslam/slam/landmark_ekf.h"
 
 namespace laserslam {
-
-// The FastSLAM measurement model: a landmark m seen from base pose x = (t, θ) at
-// h(x, m) = R(θ)ᵀ (m − t), in the base frame.
-Eigen::Vector2d predict_observation(const Pose2& pose, const Eigen::Vector2d& landmark);
-Eigen::Matrix2d observation_landmark_jacobian(const Pose2& pose);  // ∂h/∂m = R(θ)ᵀ
-Eigen::Matrix<double, 2, 3> observation_pose_jacobian(const Pose2& pose,
-                                                      const Eigen::Vector2d& landmark);
-
-// Log of the Gaussian density N(innovation; 0, covariance).
-double gaussian_log_likelihood(const Eigen::Vector2d& innovation,
-                               const Eigen::Matrix2d& covariance);
 
 struct AssociationSettings {
   FastSlamAssociation method = FastSlamAssociation::kMaximumLikelihood;
