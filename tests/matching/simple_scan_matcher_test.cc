@@ -40,8 +40,8 @@ const Eigen::Vector2d kOrigin(0.0, 0.0);
 
 TEST(SimpleScanMatcher, IdentityWhenAlreadyAligned) {
   const SimpleScanMatcher matcher;
-  const ScanMatch match = matcher.match(seen_from(garden_points(1, 0.01), kOrigin),
-                                        seen_from(garden_points(2, 0.01), kOrigin));
+  const PointScanMatch match = matcher.match(seen_from(garden_points(1, 0.01), kOrigin),
+                                             seen_from(garden_points(2, 0.01), kOrigin));
   ASSERT_TRUE(match.accepted);
   EXPECT_LT(match.correction.translation().norm(), 0.003) << match.correction;
   EXPECT_LT(std::abs(match.correction.theta()), 0.001);
@@ -53,7 +53,7 @@ TEST(SimpleScanMatcher, RecoversAKnownOffset) {
        {Pose2(0.3, -0.4, 0.02), Pose2(-0.7, 0.5, -0.03), Pose2(0.05, 0.02, 0.0)}) {
     // The scan is the map seen from a pose off by `offset`: correcting it undoes the offset.
     const auto scan = moved(seen_from(garden_points(3, 0.01, -1.0), kOrigin), offset.inverse());
-    const ScanMatch match = matcher.match(seen_from(garden_points(4, 0.01), kOrigin), scan);
+    const PointScanMatch match = matcher.match(seen_from(garden_points(4, 0.01), kOrigin), scan);
     ASSERT_TRUE(match.accepted) << offset;
     EXPECT_LT((match.correction.translation() - offset.translation()).norm(), 0.005)
         << offset << " got " << match.correction;
@@ -92,7 +92,7 @@ TEST(SimpleScanMatcher, NeverTakesTheFarFaceOfAThinObjectForTheNearOne) {
     scan.points.push_back(p);
     scan.sensors.emplace_back(0.0, 2.0);
   }
-  const ScanMatch match = SimpleScanMatcher().match(map, scan);
+  const PointScanMatch match = SimpleScanMatcher().match(map, scan);
   EXPECT_LT(std::abs(match.correction.y()), 0.02) << match.correction;
 }
 

@@ -17,8 +17,8 @@ ProjectedPoint point(double x, double y, double height) {
 }
 
 // A scan from (0, 0) whose beams end at the given points.
-ProjectedScan scan_of(std::vector<ProjectedPoint> points, double t) {
-  ProjectedScan scan;
+ProjectedGimbalScan scan_of(std::vector<ProjectedPoint> points, double t) {
+  ProjectedGimbalScan scan;
   scan.timestamp_s = t;
   scan.origin_m = {0.0, 0.0, kLaserHeight};
   scan.laser_height_m = kLaserHeight;
@@ -97,7 +97,7 @@ TEST(LayeredGrid, LaterPassRaysRunningBelowTheOldTopRefuteIt) {
   const auto tilted_to = [](double reach, double t) {
     std::vector<ProjectedPoint> ends;
     for (double y = -0.2; y <= 0.2 + 1e-9; y += 0.02) ends.push_back(point(reach, y, 0.0));
-    ProjectedScan scan = scan_of(ends, t);
+    ProjectedGimbalScan scan = scan_of(ends, t);
     scan.tilt_rad = 0.2;
     return scan;
   };
@@ -135,7 +135,7 @@ TEST(LayeredGrid, OnlyLevelScansCountRaysAgainstTallObstacles) {
   // at 3 m: they say nothing about the table top.
   for (int k = 0; k < 2; ++k) grid.insert(scan_of({point(2.0, 0.0, 0.5)}, k), 0);
   for (int k = 0; k < 6; ++k) {
-    ProjectedScan tilted = scan_of({point(3.0, 0.0, 0.0)}, 10.0 + k);
+    ProjectedGimbalScan tilted = scan_of({point(3.0, 0.0, 0.0)}, 10.0 + k);
     tilted.tilt_rad = 0.1 * (k + 1);
     grid.insert(tilted, 0);
   }

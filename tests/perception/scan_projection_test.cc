@@ -54,7 +54,8 @@ TEST(ScanProjection, TiltedScanOnFlatGroundLiesOnTheGroundCurve) {
     scan.ranges_m[i] = c > 0.07 ? static_cast<float>(kLaserHeight / (c * std::sin(tilt))) : 0.0F;
   }
   const Eigen::Isometry3d laser = map_from_laser(Eigen::Isometry3d::Identity(), rig, tilt);
-  const ProjectedScan projected = project_scan(scan, tilt, laser, 0.0, ScanProjectionOptions{});
+  const ProjectedGimbalScan projected =
+      project_scan(scan, tilt, laser, 0.0, ScanProjectionOptions{});
   EXPECT_NEAR(projected.laser_height_m, kLaserHeight, 1e-12);
   std::size_t checked = 0;
   for (const auto& point : projected.points) {
@@ -81,7 +82,8 @@ TEST(ScanProjection, BoxFaceIsALowObjectAndTheWallBehindAnObstacle) {
   const double forward = 1.2 - 0.2;  // from the pivot
   scan.ranges_m[1] = static_cast<float>(forward / std::cos(tilt));
   const Eigen::Isometry3d body = map_from_body({4.0, -1.0, 0.0}, Attitude{});
-  ProjectedScan projected = project_scan(scan, tilt, map_from_laser(body, rig, tilt), 0.0, {});
+  ProjectedGimbalScan projected =
+      project_scan(scan, tilt, map_from_laser(body, rig, tilt), 0.0, {});
   ASSERT_EQ(projected.points.size(), 1U);
   EXPECT_NEAR(projected.points[0].point_m.x(), 5.2, 1e-6);
   EXPECT_NEAR(projected.points[0].point_m.y(), -1.0, 1e-6);
@@ -101,7 +103,8 @@ TEST(ScanProjection, HeightsAreAboveTheGroundUnderThePlatform) {
   scan.ranges_m[1] = 2.0F;
   // The same level scan with the ground at z = 10 (GPS altitude): same classes.
   const Eigen::Isometry3d body = map_from_body({0.0, 0.0, 10.0}, Attitude{});
-  const ProjectedScan projected = project_scan(scan, 0.0, map_from_laser(body, rig, 0.0), 10.0, {});
+  const ProjectedGimbalScan projected =
+      project_scan(scan, 0.0, map_from_laser(body, rig, 0.0), 10.0, {});
   EXPECT_NEAR(projected.points[0].height_m, kLaserHeight, 1e-12);
   EXPECT_EQ(projected.points[0].height_class, HeightClass::kObstacle);
 }

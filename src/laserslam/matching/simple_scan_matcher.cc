@@ -177,9 +177,9 @@ void SimpleScanMatcherOptions::validate() const {
 SimpleScanMatcher::SimpleScanMatcher(SimpleScanMatcherOptions options)
     : options_((options.validate(), options)) {}
 
-ScanMatch SimpleScanMatcher::match(const SensedPoints& map, const SensedPoints& scan,
-                                   const std::optional<MatchPrior>& prior) const {
-  ScanMatch result;
+PointScanMatch SimpleScanMatcher::match(const SensedPoints& map, const SensedPoints& scan,
+                                        const std::optional<MatchPrior>& prior) const {
+  PointScanMatch result;
   if (map.points.empty() || scan.points.empty()) return result;
   SimpleScanMatcherOptions o = options_;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();

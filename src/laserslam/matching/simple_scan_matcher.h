@@ -71,7 +71,7 @@ struct SensedPoints {
   std::vector<Eigen::Vector2d> sensors;  // one per point
 };
 
-struct ScanMatch {
+struct PointScanMatch {
   Pose2 correction;         // applied to the scan's points: correction * p lands on the map
   std::size_t matched = 0;  // points within the gate at the end
   double rms_m = 0.0;       // their point-to-line residual
@@ -108,8 +108,8 @@ class SimpleScanMatcher {
   // prior's mean. ICP then refines locally: it may move at most 1.5 coarse steps (translation
   // and angle) from the coarse optimum, so that it cannot slide along a direction the scene
   // leaves open.
-  ScanMatch match(const SensedPoints& map, const SensedPoints& scan,
-                  const std::optional<MatchPrior>& prior = std::nullopt) const;
+  PointScanMatch match(const SensedPoints& map, const SensedPoints& scan,
+                       const std::optional<MatchPrior>& prior = std::nullopt) const;
 
  private:
   SimpleScanMatcherOptions options_;

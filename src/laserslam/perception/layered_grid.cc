@@ -117,7 +117,7 @@ bool LayeredGrid::is_current(const StoredPoint& point) const {
                                                       : value->surface_pass == point.pass;
 }
 
-void LayeredGrid::insert(const ProjectedScan& scan, int pass) {
+void LayeredGrid::insert(const ProjectedGimbalScan& scan, int pass) {
   ++serial_;
   const auto time = static_cast<float>(scan.timestamp_s);
   // Marks `flag` for this scan; true the first time the scan does so in the cell.
@@ -194,7 +194,7 @@ void LayeredGrid::insert(const ProjectedScan& scan, int pass) {
   for (const auto& end : scan.free_ends_m) free_ray(end, false);
 }
 
-void LayeredGrid::refute_older_low_objects(const ProjectedScan& scan, int pass) {
+void LayeredGrid::refute_older_low_objects(const ProjectedGimbalScan& scan, int pass) {
   if (tiles_.empty()) return;
   const Eigen::Vector3d& origin = scan.origin_m;
   const Eigen::Vector2d origin_xy = origin.head<2>();

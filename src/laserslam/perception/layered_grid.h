@@ -90,7 +90,7 @@ class LayeredGrid {
 
   explicit LayeredGrid(LayeredGridOptions options = {});
 
-  void insert(const ProjectedScan& scan, int pass);
+  void insert(const ProjectedGimbalScan& scan, int pass);
 
   double resolution_m() const { return options_.resolution_m; }
   Cell cell_of(const Eigen::Vector2d& point_m) const {
@@ -112,7 +112,7 @@ class LayeredGrid {
   static std::uint64_t tile_key(int tile_x, int tile_y);
   LayeredCell& touch(const Cell& cell);
   // Rays of `scan` that run lower over a cell than an earlier pass's low object there.
-  void refute_older_low_objects(const ProjectedScan& scan, int pass);
+  void refute_older_low_objects(const ProjectedGimbalScan& scan, int pass);
 
   LayeredGridOptions options_;
   std::unordered_map<std::uint64_t, std::unique_ptr<Tile>> tiles_;

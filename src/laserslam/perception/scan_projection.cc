@@ -38,10 +38,10 @@ HeightClass classify_height(double height_m, double laser_height_m,
   return HeightClass::kLowObject;
 }
 
-ProjectedScan project_scan(const LaserScan& scan, double tilt_rad,
-                           const Eigen::Isometry3d& map_from_laser, double ground_z_m,
-                           const ScanProjectionOptions& options) {
-  ProjectedScan result;
+ProjectedGimbalScan project_scan(const LaserScan& scan, double tilt_rad,
+                                 const Eigen::Isometry3d& map_from_laser, double ground_z_m,
+                                 const ScanProjectionOptions& options) {
+  ProjectedGimbalScan result;
   result.timestamp_s = scan.timestamp_s;
   result.tilt_rad = tilt_rad;
   result.origin_m = map_from_laser.translation();

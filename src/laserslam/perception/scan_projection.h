@@ -43,7 +43,7 @@ struct ProjectedPoint {
 };
 
 // One scan taken to the map frame in 3D and projected on the virtual horizontal plane.
-struct ProjectedScan {
+struct ProjectedGimbalScan {
   double timestamp_s = 0.0;
   double tilt_rad = 0.0;
   Eigen::Vector3d origin_m = Eigen::Vector3d::Zero();  // laser origin, map frame
@@ -74,8 +74,8 @@ struct ScanProjectionOptions {
 // Beam i of `scan` is the laser-frame point (r cos a, r sin a, 0); `map_from_laser` (see
 // laser_rig.h) takes it to the map, where its height above the ground plane z = ground_z_m
 // decides its class.
-ProjectedScan project_scan(const LaserScan& scan, double tilt_rad,
-                           const Eigen::Isometry3d& map_from_laser, double ground_z_m,
-                           const ScanProjectionOptions& options);
+ProjectedGimbalScan project_scan(const LaserScan& scan, double tilt_rad,
+                                 const Eigen::Isometry3d& map_from_laser, double ground_z_m,
+                                 const ScanProjectionOptions& options);
 
 }  // namespace laserslam

@@ -90,7 +90,7 @@ struct Context {
   const LawnJobOptions& options;
   std::vector<Eigen::Isometry3d> scan_poses;  // map ← body per scan
 
-  ProjectedScan project(std::size_t i) const {
+  ProjectedGimbalScan project(std::size_t i) const {
     const LawnScan& scan = input.scans[i];
     const double tilt = *scan.tilt_rad;
     const Eigen::Isometry3d laser = map_from_laser(scan_poses[i], options.rig, tilt);
@@ -120,7 +120,7 @@ struct Context {
     for (std::size_t i = station.first_scan; i < station.end_scan; ++i) {
       const bool level = is_level(input.scans[i], options.stations);
       if (!level && !options.use_tilted_scans) continue;
-      const ProjectedScan projected = project(i);
+      const ProjectedGimbalScan projected = project(i);
       for (const auto& p : projected.points) {
         if (p.height_class == HeightClass::kGround) continue;
         const Eigen::Vector2d xy = p.point_m.head<2>();
@@ -177,7 +177,7 @@ void refine_station_poses(Context& context, std::vector<LawnStation>& stations) 
   }
 }
 
-RangeData level_range_data(const ProjectedScan& scan) {
+RangeData level_range_data(const ProjectedGimbalScan& scan) {
   RangeData data;
   data.origin = scan.origin_m.head<2>();
   for (const auto& p : scan.points) {
@@ -281,7 +281,7 @@ LawnJobResult run_lawn_job(const LawnInput& input, const LawnJobOptions& options
     for (std::size_t i = station.first_scan; i < station.end_scan; ++i) {
       const bool level = is_level(input.scans[i], options.stations);
       if (!level && !options.use_tilted_scans) continue;
-      const ProjectedScan projected = context.project(i);
+      const ProjectedGimbalScan projected = context.project(i);
       result.layers.insert(projected, station.pass);
       points += projected.points.size();
       if (level) {

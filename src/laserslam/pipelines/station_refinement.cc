@@ -77,7 +77,7 @@ StationRefinement refine_stations(const std::vector<StationPoints>& stations,
         ++result.pairs_tried;
         const double sigma_m = std::hypot(stations[i].sigma_m, stations[j].sigma_m);
         const double sigma_rad = std::hypot(stations[i].sigma_rad, stations[j].sigma_rad);
-        const ScanMatch match =
+        const PointScanMatch match =
             matcher.match(shifted(points[i], centers[j]), shifted(points[j], centers[j]),
                           MatchPrior{Pose2(), sigma_m, sigma_rad});
         if (!match.accepted) continue;
