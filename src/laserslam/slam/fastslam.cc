@@ -45,8 +45,8 @@ std::uint64_t resampling_stream(std::size_t step) {
 
 }  // namespace
 
-FastSlam::FastSlam(FastSlamOptions options, const Pose2& initial_pose, double start_time_s)
-    : options_(std::move(options)), motion_((options_.validate(), options_.motion)) {
+FastSlam::FastSlam(const FastSlamOptions& options, const Pose2& initial_pose, double start_time_s)
+    : options_(options), motion_((options_.validate(), options_.motion)) {
   particles_.resize(static_cast<std::size_t>(options_.particles));
   const auto start = std::make_shared<const FastSlamParticle::PathNode>(
       FastSlamParticle::PathNode{{start_time_s, initial_pose}, nullptr});
@@ -112,7 +112,7 @@ FastSlam::ParticleUpdate FastSlam::update_particle(FastSlamParticle& particle, c
     // FastSLAM 2.0: associate at the predicted pose, refine the motion prior N(x̂, Σ) by each
     // matched observation (an EKF update of the pose), sample from the result, and weigh by how
     // well the prediction explained the observations.
-    const Pose2 predicted = moved;
+    const Pose2& predicted = moved;
     // Without lateral noise the motion covariance has rank 2; the floor (1 mm, 0.06°) only
     // keeps its inverse finite.
     Eigen::Matrix3d prior = motion_.covariance(particle.pose, delta);

@@ -133,7 +133,7 @@ struct FastSlamStepStats {
 // depend on the thread count.
 class FastSlam {
  public:
-  explicit FastSlam(FastSlamOptions options, const Pose2& initial_pose = {},
+  explicit FastSlam(const FastSlamOptions& options, const Pose2& initial_pose = {},
                     double start_time_s = 0.0);
 
   // Moves every particle by the odometry change (in the frame of the previous reading) and
