@@ -11,6 +11,7 @@ namespace laserslam {
 struct Cell {
   int x = 0;
   int y = 0;
+  // NOLINTNEXTLINE(modernize-use-nullptr): clang-tidy misreads the defaulted <=>'s 0 literal.
   auto operator<=>(const Cell&) const = default;
 };
 

@@ -236,8 +236,9 @@ void BagFile::read_index(std::uint64_t index_position) {
       if (record.data.size() != 8ULL * count)
         fail(at, "chunk info", "data size does not match count");
       for (std::uint32_t i = 0; i < count; ++i) {
-        info.message_counts[load_u32(record.data.data() + 8 * i)] =
-            load_u32(record.data.data() + 8 * i + 4);
+        const std::size_t offset = 8 * static_cast<std::size_t>(i);
+        info.message_counts[load_u32(record.data.data() + offset)] =
+            load_u32(record.data.data() + offset + 4);
       }
       if (info.position >= index_position)
         fail(at, "chunk info", "chunk position beyond the chunks");

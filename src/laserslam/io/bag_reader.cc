@@ -55,7 +55,7 @@ void BagReaderOptions::validate() const {
   require_positive(max_odometry_gap_s, "max_odometry_gap_s");
 }
 
-BagReader::BagReader(std::string path, BagReaderOptions options, BagTopics topics,
+BagReader::BagReader(std::string path, BagReaderOptions options, const BagTopics& topics,
                      BagRangeOverride ranges)
     : bag_(std::move(path)), options_(std::move(options)), ranges_(ranges) {
   options_.validate();
@@ -147,6 +147,7 @@ std::vector<BagTopicSummary> BagReader::topics() const {
     }
   }
   std::vector<BagTopicSummary> summaries;
+  summaries.reserve(by_topic.size());
   for (auto& [topic, summary] : by_topic) summaries.push_back(std::move(summary));
   return summaries;
 }
@@ -325,18 +326,17 @@ void BagReader::complete_scan(LaserScan& scan, const std::string& frame) {
                        [](const Odometry& o, double stamp) { return o.timestamp_s < stamp; });
   std::optional<Pose2> pose;
   const double gap = options_.max_odometry_gap_s;
-  if (after != odometry_.end() && after->timestamp_s == t) {
-    pose = after->pose;
-  } else if (after != odometry_.end() && after != odometry_.begin() &&
-             after->timestamp_s - (after - 1)->timestamp_s <= 2.0 * gap &&
-             t - (after - 1)->timestamp_s <= gap && after->timestamp_s - t <= gap) {
+  const bool exact = after != odometry_.end() && after->timestamp_s == t;
+  if (!exact && after != odometry_.end() && after != odometry_.begin() &&
+      after->timestamp_s - (after - 1)->timestamp_s <= 2.0 * gap &&
+      t - (after - 1)->timestamp_s <= gap && after->timestamp_s - t <= gap) {
     const auto before = after - 1;
     pose = interpolate(before->pose, after->pose,
                        (t - before->timestamp_s) / (after->timestamp_s - before->timestamp_s));
-  } else if (after != odometry_.begin() && t - (after - 1)->timestamp_s <= gap) {
+  } else if (!exact && after != odometry_.begin() && t - (after - 1)->timestamp_s <= gap) {
     pose = (after - 1)->pose;
   } else if (after != odometry_.end() && after->timestamp_s - t <= gap) {
-    pose = after->pose;
+    pose = after->pose;  // the exact reading, or the nearest one after the scan
   }
   if (!pose) {
     ++statistics_.scans_without_odometry;

@@ -71,7 +71,7 @@ struct BagStatistics {
 // record time, so a bag is never loaded whole. Throws InputError naming the file and record.
 class BagReader : public MeasurementSource {
  public:
-  explicit BagReader(std::string path, BagReaderOptions options = {}, BagTopics topics = {},
+  explicit BagReader(std::string path, BagReaderOptions options = {}, const BagTopics& topics = {},
                      BagRangeOverride ranges = {});
   ~BagReader() override;
 

@@ -114,7 +114,10 @@ struct Frame {
 void draw_axes(RgbImage& image, Frame& frame, const ChartOptions& options) {
   const double step = nice_tick_step(frame.y_max - frame.y_min, 6);
   frame.y_max = std::ceil(frame.y_max / step - 1e-9) * step;
-  for (double y = frame.y_min; y <= frame.y_max + 0.5 * step; y += step) {
+  // An integer tick counter: adding a float step would accumulate rounding error.
+  const auto ticks = static_cast<int>(std::floor((frame.y_max - frame.y_min) / step + 0.5));
+  for (int tick = 0; tick <= ticks; ++tick) {
+    const double y = frame.y_min + tick * step;
     const double py = frame.py(y);
     image.draw_line(frame.left, py, frame.right, py, kGrid);
     const std::string label = tick_label(y, step);
@@ -242,7 +245,10 @@ RgbImage line_chart(const std::vector<ChartSeries>& series, const ChartOptions& 
   Frame frame{kLeft, kTop, image.width - kRight, image.height - kBottom, x_min, x_max, 0.0, y_max};
   draw_axes(image, frame, options);
   const double x_step = nice_tick_step(x_max - x_min, 8);
-  for (double x = std::ceil(x_min / x_step) * x_step; x <= x_max + 1e-9; x += x_step) {
+  const double first_x = std::ceil(x_min / x_step) * x_step;
+  const auto x_ticks = static_cast<int>(std::floor((x_max + 1e-9 - first_x) / x_step));
+  for (int tick = 0; tick <= x_ticks; ++tick) {
+    const double x = first_x + tick * x_step;
     const double px = frame.px(x);
     image.draw_line(px, frame.bottom, px, frame.bottom + 4, kAxis);
     const std::string label = tick_label(x, x_step);

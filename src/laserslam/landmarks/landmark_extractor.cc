@@ -15,8 +15,7 @@ void LandmarkExtractorOptions::validate() const {
   validate_nested(pole, "pole");
 }
 
-LandmarkExtractor::LandmarkExtractor(LandmarkExtractorOptions options)
-    : options_(std::move(options)) {
+LandmarkExtractor::LandmarkExtractor(const LandmarkExtractorOptions& options) : options_(options) {
   options_.validate();
 }
 

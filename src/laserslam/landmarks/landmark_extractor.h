@@ -53,7 +53,7 @@ struct LandmarkExtraction {
 // scan → contours → CSS corners (refined) and poles, in the laser frame.
 class LandmarkExtractor {
  public:
-  explicit LandmarkExtractor(LandmarkExtractorOptions options = {});
+  explicit LandmarkExtractor(const LandmarkExtractorOptions& options = {});
 
   LandmarkExtraction extract(const LaserScan& scan) const;
   const LandmarkExtractorOptions& options() const { return options_; }
