@@ -71,7 +71,7 @@ slam:
     max_iterations: 15
     search_linear_window_m: 0
     search_angular_window_rad: 0
-    degeneracy_ratio: 0.01
+    degeneracy_ratio: 0.05
     min_points: 10
   motion:
     translation_per_translation: 0.1

@@ -106,9 +106,7 @@ TEST(HeadSlam, FixedSpeedOdometryMovesOnlyWhileWalking) {
 TEST(HeadSlam, LookingDownProjectionDropsTheFloorAndStaysOnTrack) {
   // The wearer looks down by 35 degrees: projected, the scans are horizontal again and the floor
   // hits ahead are dropped; unprojected, every range is stretched and the floor ahead reads as a
-  // wall. With the surface-aware matcher both runs stay within about 0.65 m over this short
-  // walk (before it, 0.26 m against 0.76 m): the gain of projection shows in the floor beams
-  // here, not yet in the marker error (see docs/helmet.md).
+  // wall, so the estimate drifts along the corridor.
   const auto look_down = [](ScenarioOptions& s) { s.walker.head_pitch_offset_deg = 35.0; };
   const HeadSlamOptions projected = fast(with_ideal_odometry(headslam_laserslam_options()));
   HeadSlamOptions raw = projected;
@@ -117,7 +115,9 @@ TEST(HeadSlam, LookingDownProjectionDropsTheFloorAndStaysOnTrack) {
   const Walk without = walk("corridor-open", raw, kShortWalkS, look_down);
   EXPECT_GT(with.result.projection.floor, 1000U) << "looking down, the laser hits the floor";
   EXPECT_EQ(without.result.projection.floor, 0U);
-  EXPECT_LT(with.markers.max_error_m, 0.8);  // measured 0.61 m
+  EXPECT_LT(with.markers.max_error_m, 0.4);  // measured 0.26 m
+  // Measured 0.86 m unprojected against 0.26 m.
+  EXPECT_GT(without.markers.max_error_m, 2.0 * with.markers.max_error_m);
 }
 
 TEST(HeadSlam, SameSeedSameResultWhateverTheThreadCount) {

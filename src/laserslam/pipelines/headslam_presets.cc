@@ -51,6 +51,12 @@ HeadSlamOptions headslam_laserslam_options() {
   s.points.max_range_m = 3.0;
   s.points.min_spacing_m = 0.0;
   s.match_observed_only = true;
+  // The matcher measures distances to each wall cell's learnt surface, a piece about a cell
+  // long: along a wall these pieces leave a cell-periodic ripple that the 1 % default takes for
+  // information along a corridor. The proposal then snaps to the ripple instead of following
+  // the odometry there, most of all with few wall points (the head pitched down, floor hits
+  // dropped: 35° look-down, 15 s, max marker error 0.61 m at 1 %, 0.26 m at 5 %).
+  s.matcher.degeneracy_ratio = 0.05;
   // The heading comes from the IMU (0.1° noise, < 1°/min drift), not from wheels.
   s.motion.rotation_per_translation_rad_per_m = 0.02;
   s.motion.rotation_per_rotation = 0.05;
