@@ -7,6 +7,7 @@ step:
   mode: step_length
   walking_speed_mps: 1.35
   weinberg_k: 0.44
+  first_step_fraction: 0.5
   detector:
     gravity_mps2: 9.81
     walking_threshold_mps2: 1

@@ -8,6 +8,7 @@ step:
   mode: fixed_speed
   walking_speed_mps: 1.35
   weinberg_k: 0.5
+  first_step_fraction: 0.5
   detector:
     gravity_mps2: 9.81
     walking_threshold_mps2: 1

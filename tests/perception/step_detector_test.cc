@@ -4,7 +4,10 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <utility>
 
+#include "laserslam/common/error.h"
 #include "laserslam/common/random.h"
 #include "laserslam/geometry/attitude.h"
 #include "laserslam/perception/step_odometry.h"
@@ -139,6 +142,36 @@ TEST(StepOdometry, WeinbergStepLengthAfterCalibration) {
   // Between steps the position runs on at the last step's speed, for at most one step.
   EXPECT_NEAR(odometry.distance_m(), odometry.step_distance_m(), 0.7);
   EXPECT_NEAR(per_step, 0.7, 0.03);
+}
+
+TEST(StepOdometry, TheStepThatStartsAWalkCountsAsHalfAStep) {
+  // The first acceleration peak after standing ends the first half step: counted whole, the
+  // start of every walk would overshoot by half a step.
+  const Walk walk;
+  const auto walked = [&](double fraction) {
+    Rng rng = make_rng(6, 0);
+    StepOdometryOptions options;
+    options.mode = StepOdometryMode::kStepLength;
+    options.weinberg_k = 0.44;
+    options.first_step_fraction = fraction;
+    StepOdometry odometry(options);
+    std::optional<double> first_length;
+    for (int k = 0; k <= static_cast<int>((walk.stand_s + walk.walk_s) * kRate); ++k) {
+      const double t = k / kRate;
+      odometry.update(sample(t, Attitude{}, vertical_at(walk, t), rng));
+      if (odometry.last_step() && !first_length) {
+        first_length = weinberg_step_length_m(odometry.last_step()->acceleration_range_mps2, 0.44);
+      }
+    }
+    return std::pair{odometry.step_distance_m(), first_length.value_or(0.0)};
+  };
+  const auto [whole, first_step] = walked(1.0);
+  const auto [half, unused] = walked(0.5);
+  ASSERT_GT(first_step, 0.3);
+  EXPECT_NEAR(whole - half, 0.5 * first_step, 1e-9);
+  StepOdometryOptions bad;
+  bad.first_step_fraction = 1.5;
+  EXPECT_THROW(bad.validate(), ConfigError);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@ void StepOdometryOptions::validate() const {
   require_non_negative(walking_speed_mps, "walking_speed_mps");
   require(walking_speed_mps <= 10.0, "walking_speed_mps", "must be at most 10 m/s for walking");
   require_positive(weinberg_k, "weinberg_k");
+  require_in_range(first_step_fraction, 0.0, 1.0, "first_step_fraction");
   validate_nested(detector, "detector");
 }
 
@@ -39,14 +40,15 @@ Odometry StepOdometry::update(const ImuSample& sample) {
   if (options_.mode == StepOdometryMode::kFixedSpeed) {
     if (detector_.walking() && dt > 0.0) advance_m = options_.walking_speed_mps * dt;
   } else if (step) {
-    const double length =
-        weinberg_step_length_m(step->acceleration_range_mps2, options_.weinberg_k);
-    step_distance_m_ += length;
-    advance_m = step_distance_m_ - distance_m_;  // corrects the prediction since the last step
     // A step longer than 2 s apart from the previous one starts a new walk: no speed yet.
     const double interval = last_step_s_ ? sample.timestamp_s - *last_step_s_ : 0.0;
     step_interval_s_ =
         interval >= options_.detector.min_step_interval_s && interval <= 2.0 ? interval : 0.0;
+    const double length =
+        weinberg_step_length_m(step->acceleration_range_mps2, options_.weinberg_k) *
+        (step_interval_s_ > 0.0 ? 1.0 : options_.first_step_fraction);
+    step_distance_m_ += length;
+    advance_m = step_distance_m_ - distance_m_;  // corrects the prediction since the last step
     step_speed_mps_ = step_interval_s_ > 0.0 ? length / step_interval_s_ : 0.0;
     last_step_s_ = sample.timestamp_s;
   } else if (last_step_s_ && dt > 0.0 && sample.timestamp_s - *last_step_s_ <= step_interval_s_) {

@@ -27,6 +27,11 @@ struct StepOdometryOptions {
   // Weinberg (2002): step length = K · (a_max − a_min)^¼ of the vertical acceleration over the
   // step. K depends on the person and on where the IMU sits; calibrate_weinberg_k() fits it.
   double weinberg_k = 0.5;
+  // The first acceleration peak after standing ends the first half step (the head moves from
+  // between the feet to over the leading foot), so the step that starts a walk counts this
+  // fraction of its Weinberg length. At 1 the first steps overshoot by half a step, which stays
+  // in the estimate wherever the walk starts along a wall with nothing ahead in range.
+  double first_step_fraction = 0.5;
   StepDetectorOptions detector;
 
   template <typename Visitor>
@@ -34,6 +39,7 @@ struct StepOdometryOptions {
     v("mode", mode);
     v("walking_speed_mps", walking_speed_mps);
     v("weinberg_k", weinberg_k);
+    v("first_step_fraction", first_step_fraction);
     v("detector", detector);
   }
   void validate() const;
