@@ -58,7 +58,8 @@ TEST(HeadSlam, IdealOdometryOnAShortCorridorWalkStaysCloseToTheSurveyedMarkers) 
   const Walk w =
       walk("corridor-open", fast(with_ideal_odometry(headslam_laserslam_options())), kShortWalkS);
   ASSERT_GE(w.markers.markers.size(), 4U);
-  // Measured 0.17-0.20 m; the paper's GMapping settings lose several metres here (next test).
+  // Measured 0.32 m (0.17-0.20 m before the 5 % degeneracy ratio); the paper's GMapping
+  // settings lose several metres here (next test).
   EXPECT_LT(w.markers.max_error_m, 0.4);
   EXPECT_EQ(w.result.trajectory.size(), w.result.statistics.scans);
   EXPECT_EQ(w.result.truth.size(), w.result.trajectory.size());
