@@ -7,6 +7,7 @@ step:
   mode: step_length
   walking_speed_mps: 1.35
   weinberg_k: 0.44
+  first_step_fraction: 0.5
   detector:
     gravity_mps2: 9.81
     walking_threshold_mps2: 1
@@ -71,7 +72,7 @@ slam:
     max_iterations: 15
     search_linear_window_m: 0
     search_angular_window_rad: 0
-    degeneracy_ratio: 0.01
+    degeneracy_ratio: 0.05
     min_points: 10
   motion:
     translation_per_translation: 0.1
