@@ -39,7 +39,7 @@ void add_demo_command(CLI::App& app) {
     HeadSlamDemoOptions options = arguments->options;
     options.compare_paper = !arguments->no_paper;
     options.validate();
-    prepare_output_directory(arguments->out);
+    const OutputDirectory output_directory(arguments->out);
     ProgressReporter progress("demo", "scans", !arguments->quiet);
     const Metrics metrics = run_headslam_demo(arguments->out, options, progress.callback());
     progress.finish();

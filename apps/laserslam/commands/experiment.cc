@@ -32,7 +32,7 @@ void add_headslam_experiment(CLI::App& experiment) {
   command->callback([arguments] {
     const HeadSlamExperimentOptions& options = arguments->options;
     options.validate();
-    prepare_output_directory(arguments->out);
+    const OutputDirectory output_directory(arguments->out);
     const auto start = std::chrono::steady_clock::now();
     const std::vector<ExperimentTable> plan = headslam_experiment_plan(options);
     ProgressReporter progress("experiment headslam", "runs", !arguments->quiet);

@@ -60,7 +60,7 @@ void add_headslam_command(CLI::App& app) {
     auto imu = open_log(arguments->imu);
     std::vector<ReferenceMarker> markers;
     if (!arguments->markers.empty()) markers = read_markers(arguments->markers);
-    prepare_output_directory(arguments->out);
+    const OutputDirectory output_directory(arguments->out);
     ProgressReporter progress("headslam", "scans", !arguments->quiet);
     HeadSlamResult result = run_headslam({laser.get(), imu.get()}, options, progress.callback());
     progress.finish();
