@@ -1,9 +1,11 @@
-// slam_runner [--particles N] [--threads T] [NAME...]: `laserslam slam` with its default options
+// slam_runner [--particles N] [--threads T] [--set key=value ...] [NAME...]: `laserslam slam`
+// with its default options (or these overrides, keys as in configs/slam.yaml)
 // on the full real logs of ../shared/datasets that carry raw odometry and relations whose
 // timestamps match (MIT CSAIL, ACES, Intel; see SOURCES.md there), scored with the relation-based
 // error of Kümmerle et al. 2009. Prints, per log, the error of the filter's best particle alone
 // and after the pose-graph refinement, beside the published figures, plus wall time, scans/s and
-// peak RSS. Each log runs in a child process so that its peak RSS is its own.
+// CPU time (user + sys) and peak RSS. Each log runs in a child process so that its peak RSS and
+// CPU time are its own.
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -19,6 +21,7 @@
 
 #include "laserslam/eval/eval_job.h"
 #include "laserslam/io/log_source.h"
+#include "laserslam/io/options_yaml.h"
 #include "laserslam/io/tum_file.h"
 #include "laserslam/pipelines/slam_job.h"
 
@@ -52,6 +55,15 @@ double peak_rss_mib() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
+double cpu_s() {  // user + sys of this process, all threads
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
 laserslam::RelationErrorReport score(const std::filesystem::path& directory,
                                      const laserslam::Trajectory& trajectory,
                                      const std::filesystem::path& relations) {
@@ -63,7 +75,7 @@ laserslam::RelationErrorReport score(const std::filesystem::path& directory,
 }
 
 int run_one(const Benchmark& benchmark, const std::filesystem::path& datasets,
-            std::size_t particles, std::size_t threads) {
+            std::size_t particles, std::size_t threads, const std::vector<std::string>& sets) {
   const std::filesystem::path log = datasets / benchmark.log;
   const std::filesystem::path relations = datasets / benchmark.relations;
   if (!std::filesystem::exists(log) || !std::filesystem::exists(relations)) {
@@ -73,6 +85,7 @@ int run_one(const Benchmark& benchmark, const std::filesystem::path& datasets,
   laserslam::SlamJobOptions options;
   options.slam.particles = particles;
   options.slam.threads = threads;
+  for (const std::string& assignment : sets) laserslam::set_option(options, assignment);
   const laserslam::SourceOpener open = [&log] { return laserslam::open_log(log.string()); };
   const auto start = std::chrono::steady_clock::now();
   const laserslam::SlamJobResult result = laserslam::run_slam_job(open, options);
@@ -86,14 +99,15 @@ int run_one(const Benchmark& benchmark, const std::filesystem::path& datasets,
   std::filesystem::remove_all(directory);
   std::printf(
       "%-6s %3zu %6zu %5zu  %6.4f±%6.4f %5.2f  %6.4f±%6.4f %5.2f  %6.4f %5.1f  %6.4f %5.2f  %6.4f  "
-      "%6.4f %5.1f  %7.1f %6.1f %6.1f %5.1f\n",
+      "%6.4f %5.1f  %7.1f %6.1f %6.1f %6.1f %5zu %5.1f\n",
       benchmark.name, particles, result.statistics.scans, refined.errors.size(),
       filter.translation_m.mean, filter.translation_m.standard_deviation, filter.rotation_deg.mean,
       refined.translation_m.mean, refined.translation_m.standard_deviation,
       refined.rotation_deg.mean, benchmark.rbpf_m, benchmark.rbpf_deg, benchmark.graph_m,
       benchmark.graph_deg, benchmark.cartographer_m, benchmark.gmapping_here_m,
-      benchmark.gmapping_here_s, wall_s, result.metrics.number("filter_time_s"),
-      static_cast<double>(result.statistics.scans) / wall_s, peak_rss_mib());
+      benchmark.gmapping_here_s, wall_s, result.metrics.number("filter_time_s"), cpu_s(),
+      static_cast<double>(result.statistics.scans) / wall_s, result.statistics.updates,
+      peak_rss_mib());
   std::fflush(stdout);
   return 0;
 }
@@ -104,9 +118,12 @@ int main(int argc, char** argv) {
   std::size_t particles = 30;
   std::size_t threads = 0;
   std::vector<std::string> names;
+  std::vector<std::string> sets;
   for (int i = 1; i < argc; ++i) {
     const std::string argument = argv[i];
-    if ((argument == "--particles" || argument == "--threads") && i + 1 < argc) {
+    if (argument == "--set" && i + 1 < argc) {
+      sets.push_back(argv[++i]);
+    } else if ((argument == "--particles" || argument == "--threads") && i + 1 < argc) {
       (argument == "--particles" ? particles : threads) = std::strtoul(argv[++i], nullptr, 10);
     } else {
       names.push_back(argument);
@@ -120,9 +137,12 @@ int main(int argc, char** argv) {
       "published: RBPF and graph mapping (Kuemmerle 2009, Table I), Cartographer (Hess 2016);\n"
       "GM-here: OpenSLAM GMapping 30 particles on these files and its one-core wall time (issue "
       "3)\n");
-  std::printf("%-6s %3s %6s %5s  %-13s %5s  %-13s %5s  %-12s  %-12s  %6s  %-12s  %7s %6s %6s %5s\n",
-              "log", "N", "scans", "rels", "filter m", "deg", "refined m", "deg", "RBPF m deg",
-              "graph m deg", "carto", "GM-here m s", "wall_s", "filt_s", "scan/s", "RSSMiB");
+  std::printf(
+      "%-6s %3s %6s %5s  %-13s %5s  %-13s %5s  %-12s  %-12s  %6s  %-12s  %7s %6s %6s %6s %5s "
+      "%5s\n",
+      "log", "N", "scans", "rels", "filter m", "deg", "refined m", "deg", "RBPF m deg",
+      "graph m deg", "carto", "GM-here m s", "wall_s", "filt_s", "cpu_s", "scan/s", "upd",
+      "RSSMiB");
   for (const Benchmark& benchmark : kBenchmarks) {
     if (!names.empty() && std::find(names.begin(), names.end(), benchmark.name) == names.end())
       continue;
@@ -131,7 +151,7 @@ int main(int argc, char** argv) {
     if (child == 0) {
       int code = 1;
       try {
-        code = run_one(benchmark, datasets, particles, threads);
+        code = run_one(benchmark, datasets, particles, threads, sets);
       } catch (const std::exception& error) {
         std::printf("%-6s error: %s\n", benchmark.name, error.what());
       }

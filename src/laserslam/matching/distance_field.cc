@@ -43,7 +43,6 @@ std::uint16_t pack_offset(int dx, int dy) {
 }
 
 }  // namespace
-namespace {}  // namespace
 
 void DistanceFieldOptions::validate() const {
   require_positive(max_distance_m, "max_distance_m");
@@ -79,7 +78,9 @@ DistanceField::DistanceField(double resolution_m, const DistanceFieldOptions& op
   for (int dy = -kernel->radius_cells; dy <= kernel->radius_cells; ++dy) {
     for (int dx = -kernel->radius_cells; dx <= kernel->radius_cells; ++dx) {
       const Code code = kernel->at(dx, dy);
-      if (code != kFar) kernel->by_distance.push_back({dx, dy, code});
+      if (code != kFar) {
+        kernel->by_distance.push_back({dx, dy, code, dy * TiledLayer<Code>::kTileSize + dx});
+      }
     }
   }
   std::stable_sort(kernel->by_distance.begin(), kernel->by_distance.end(),
@@ -88,6 +89,10 @@ DistanceField::DistanceField(double resolution_m, const DistanceFieldOptions& op
   for (int code = 0; code <= 256; ++code) {
     while (next < kernel->by_distance.size() && kernel->by_distance[next].code < code) ++next;
     kernel->first_with_code[static_cast<std::size_t>(code)] = next;
+  }
+  for (int step = 0; step < kNormalSteps; ++step) {
+    const double angle = (step + 0.5) / kNormalSteps * kPi;
+    kernel->normals.emplace_back(std::cos(angle), std::sin(angle));
   }
   kernel_ = std::move(kernel);
 }
@@ -131,11 +136,40 @@ void DistanceField::set(const Cell& cell, const Offset& to_obstacle) {
   nearest_.mutable_value(cell) = pack_offset(to_obstacle.dx, to_obstacle.dy);
 }
 
+bool DistanceField::disc_in_one_tile(const Cell& cell) const {
+  constexpr int kMask = TiledLayer<Code>::kTileMask;
+  const int r = kernel_->radius_cells;
+  return (cell.x & kMask) >= r && (cell.x & kMask) <= kMask - r && (cell.y & kMask) >= r &&
+         (cell.y & kMask) <= kMask - r;
+}
+
 void DistanceField::add_obstacle(const Cell& cell) {
   const Kernel& kernel = *kernel_;
   const int r = kernel.radius_cells;
   layer_.reserve({cell.x - r, cell.y - r}, {cell.x + r, cell.y + r});
   nearest_.reserve({cell.x - r, cell.y - r}, {cell.x + r, cell.y + r});
+  if (disc_in_one_tile(cell)) {
+    using Layer = TiledLayer<Code>;
+    const int tile_x = cell.x >> Layer::kTileBits;
+    const int tile_y = cell.y >> Layer::kTileBits;
+    const auto centre = static_cast<int>(Layer::index_in_tile(cell));
+    const Layer::Tile* read = layer_.tile(tile_x, tile_y);
+    Layer::Tile* codes = nullptr;
+    TiledLayer<std::uint16_t>::Tile* nearest = nullptr;
+    for (const Offset& offset : kernel.by_distance) {
+      const auto i = static_cast<std::size_t>(centre + offset.in_tile);
+      const Code current = codes != nullptr ? (*codes)[i] : (read != nullptr ? (*read)[i] : kFar);
+      if (offset.code >= current) continue;
+      // Writing a shared tile copies it: only the first real change takes the tiles.
+      if (codes == nullptr) {
+        codes = &layer_.mutable_tile(tile_x, tile_y);
+        nearest = &nearest_.mutable_tile(tile_x, tile_y);
+      }
+      (*codes)[i] = offset.code;
+      (*nearest)[i] = pack_offset(-offset.dx, -offset.dy);
+    }
+    return;
+  }
   for (const Offset& offset : kernel.by_distance) {
     const Cell target{cell.x + offset.dx, cell.y + offset.dy};
     // Read first: writing a shared tile copies it, so only real changes may write.
@@ -161,6 +195,10 @@ void DistanceField::update(const InsertionChanges& changes,
     // search again, outwards from their old distance.
     std::vector<std::pair<Cell, Code>> affected;
     for (const Cell& obstacle : removed) {
+      if (disc_in_one_tile(obstacle)) {
+        collect_affected_in_tile(obstacle, affected);
+        continue;
+      }
       for (const Offset& offset : kernel.by_distance) {
         const Cell cell{obstacle.x + offset.dx, obstacle.y + offset.dy};
         if (offset.code != 0 && layer_.value(cell) == offset.code &&
@@ -182,9 +220,38 @@ void DistanceField::update(const InsertionChanges& changes,
   }
 }
 
+void DistanceField::collect_affected_in_tile(const Cell& obstacle,
+                                             std::vector<std::pair<Cell, Code>>& affected) const {
+  using Layer = TiledLayer<Code>;
+  const int tile_x = obstacle.x >> Layer::kTileBits;
+  const int tile_y = obstacle.y >> Layer::kTileBits;
+  const Layer::Tile* codes = layer_.tile(tile_x, tile_y);
+  const TiledLayer<std::uint16_t>::Tile* nearest = nearest_.tile(tile_x, tile_y);
+  if (codes == nullptr || nearest == nullptr) return;
+  const auto centre = static_cast<int>(Layer::index_in_tile(obstacle));
+  for (const Offset& offset : kernel_->by_distance) {
+    const auto i = static_cast<std::size_t>(centre + offset.in_tile);
+    if (offset.code != 0 && (*codes)[i] == offset.code &&
+        (*nearest)[i] == pack_offset(-offset.dx, -offset.dy)) {
+      affected.push_back({{obstacle.x + offset.dx, obstacle.y + offset.dy}, offset.code});
+    }
+  }
+}
+
 DistanceField::Offset DistanceField::nearest_obstacle_offset(const Cell& cell,
                                                              Code at_least) const {
   const Kernel& kernel = *kernel_;
+  if (disc_in_one_tile(cell)) {
+    using Layer = TiledLayer<Code>;
+    const Layer::Tile* codes = layer_.tile(cell.x >> Layer::kTileBits, cell.y >> Layer::kTileBits);
+    if (codes == nullptr) return {0, 0, kFar};
+    const auto centre = static_cast<int>(Layer::index_in_tile(cell));
+    for (std::size_t i = kernel.first_with_code[at_least]; i < kernel.by_distance.size(); ++i) {
+      const Offset& offset = kernel.by_distance[i];
+      if ((*codes)[static_cast<std::size_t>(centre + offset.in_tile)] == 0) return offset;
+    }
+    return {0, 0, kFar};
+  }
   for (std::size_t i = kernel.first_with_code[at_least]; i < kernel.by_distance.size(); ++i) {
     const Offset& offset = kernel.by_distance[i];
     if (layer_.value({cell.x + offset.dx, cell.y + offset.dy}) == 0) return offset;
@@ -226,15 +293,19 @@ void DistanceField::add_surface_hit(const Eigen::Vector2d& point_m, float normal
   surfaces_.mutable_value(cell) = packed;
 }
 
-std::optional<DistanceField::Surface> DistanceField::surface(const Cell& obstacle) const {
-  const std::uint16_t packed = surfaces_.value(obstacle);
-  if (packed == 0) return std::nullopt;
+DistanceField::Surface DistanceField::unpack_surface(const Cell& obstacle,
+                                                     std::uint16_t packed) const {
   Surface surface;
   surface.point = {(obstacle.x + ((packed & 31) + 0.5) / kSurfaceSteps) * resolution_m_,
                    (obstacle.y + (((packed >> 5) & 31) + 0.5) / kSurfaceSteps) * resolution_m_};
-  const double angle = ((packed >> 10) + 0.5) / kNormalSteps * kPi;
-  surface.normal = {std::cos(angle), std::sin(angle)};
+  surface.normal = kernel_->normals[packed >> 10];
   return surface;
+}
+
+std::optional<DistanceField::Surface> DistanceField::surface(const Cell& obstacle) const {
+  const std::uint16_t packed = surfaces_.value(obstacle);
+  if (packed == 0) return std::nullopt;
+  return unpack_surface(obstacle, packed);
 }
 
 DistanceField::Sample DistanceField::sample_surface(const Eigen::Vector2d& point_m) const {
@@ -244,21 +315,22 @@ DistanceField::Sample DistanceField::sample_surface(const Eigen::Vector2d& point
   if (distance_of_code(code) > kSurfaceReachCells * resolution_m_) return sample(point_m);
   const std::uint16_t offset = nearest_.value(cell);
   const Cell obstacle{cell.x + (offset & 0xFF) - 128, cell.y + (offset >> 8) - 128};
-  const std::optional<Surface> s = surface(obstacle);
-  if (!s) return sample(point_m);
-  const Eigen::Vector2d v = point_m - s->point;
-  const Eigen::Vector2d tangent(-s->normal.y(), s->normal.x());
-  const double across = s->normal.dot(v);
+  const std::uint16_t packed = surfaces_.value(obstacle);
+  if (packed == 0) return sample(point_m);
+  const Surface s = unpack_surface(obstacle, packed);
+  const Eigen::Vector2d v = point_m - s.point;
+  const Eigen::Vector2d tangent(-s.normal.y(), s.normal.x());
+  const double across = s.normal.dot(v);
   const double along = tangent.dot(v);
   const double beyond = std::abs(along) - kSurfaceHalfLengthCells * resolution_m_;
   Sample result;
   if (beyond <= 0.0) {
     result.distance_m = std::abs(across);
-    result.gradient = across >= 0.0 ? s->normal : Eigen::Vector2d(-s->normal);
+    result.gradient = across >= 0.0 ? s.normal : Eigen::Vector2d(-s.normal);
   } else {
-    result.distance_m = std::hypot(across, beyond);
+    result.distance_m = std::sqrt(across * across + beyond * beyond);
     result.gradient =
-        (across * s->normal + beyond * (along >= 0.0 ? tangent : Eigen::Vector2d(-tangent))) /
+        (across * s.normal + beyond * (along >= 0.0 ? tangent : Eigen::Vector2d(-tangent))) /
         std::max(result.distance_m, 1e-12);
   }
   if (result.distance_m > max_distance_m_) return {max_distance_m_, Eigen::Vector2d::Zero()};

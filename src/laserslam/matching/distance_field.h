@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "laserslam/grid/occupancy_grid.h"
@@ -112,6 +113,7 @@ class DistanceField {
     int dx = 0;
     int dy = 0;
     Code code = kFar;
+    int in_tile = 0;  // dy · tile size + dx: the same offset within one tile
   };
   struct Kernel {
     int radius_cells = 0;
@@ -120,16 +122,26 @@ class DistanceField {
     // The offsets of the disc, nearest first, and where those of each code start.
     std::vector<Offset> by_distance;
     std::array<std::size_t, 257> first_with_code{};
+    // Unit normal of each quantised surface angle (the matcher reads one per point and step).
+    std::vector<Eigen::Vector2d> normals;
     Code at(int dx, int dy) const {
       return code_by_offset[static_cast<std::size_t>(std::abs(dy) * (radius_cells + 1) +
                                                      std::abs(dx))];
     }
   };
+  // Whether the kernel's disc around `cell` lies in one tile (the common case, about half the
+  // cells at the defaults): its cells are then read without a tile lookup each.
+  bool disc_in_one_tile(const Cell& cell) const;
   // The nearest obstacle of `cell`, knowing that none is nearer than `at_least` (the ring search
   // stops at the first obstacle); its code is kFar when none is within reach.
   Offset nearest_obstacle_offset(const Cell& cell, Code at_least) const;
+  // Adds to `affected` the cells of the disc around `obstacle` (in one tile) whose nearest
+  // obstacle it is, with their codes.
+  void collect_affected_in_tile(const Cell& obstacle,
+                                std::vector<std::pair<Cell, Code>>& affected) const;
   void set(const Cell& cell, const Offset& to_obstacle);
   void add_surface_hit(const Eigen::Vector2d& point_m, float normal_angle_rad);
+  Surface unpack_surface(const Cell& obstacle, std::uint16_t packed) const;
 
   double resolution_m_ = 0.05;
   double max_distance_m_ = 0.5;

@@ -49,6 +49,13 @@ class TiledLayer {
     return (*t)[index_in_tile(cell)];
   }
 
+  // The tile holding cell (tile_x, tile_y), reserved, for writing (allocated or unshared first).
+  Tile& mutable_tile(int tile_x, int tile_y) {
+    std::shared_ptr<Tile>& t = tiles_[tile_slot(tile_x, tile_y)];
+    if (!t || t.use_count() > 1) make_owned(t);
+    return *t;
+  }
+
   // Calls visit(cell, value) for every cell of [min, max] (row by row), tile by tile.
   template <typename Visitor>
   void for_each_in(const Cell& min_cell, const Cell& max_cell, Visitor&& visit) const {
