@@ -47,8 +47,8 @@ slam:
     min_translation_sigma_m: 0.002
     min_rotation_sigma_rad: 0.002
   update:
-    linear_update_m: 0.5              # [linearUpdate]
-    angular_update_rad: 0.25          # [angularUpdate]
+    linear_update_m: 1.0              # [linearUpdate]
+    angular_update_rad: 0.5           # [angularUpdate]
     temporal_update_s: 0              # [temporalUpdate] <= 0 disables
     every_nth_scan: 0                 # 0 disables
   proposal:

@@ -28,6 +28,10 @@ RbpfOptions small_filter(std::size_t particles) {
   RbpfOptions options;
   options.particles = particles;
   options.seed = 42;
+  // The loop is small (24 m, a scan every 0.2 m): update twice as often as GMapping's 1 m /
+  // 0.5 rad defaults, which suit building-sized logs (with them this loop ends 0.10 m off).
+  options.update.linear_update_m = 0.5;
+  options.update.angular_update_rad = 0.25;
   return options;
 }
 

@@ -9,11 +9,16 @@ namespace laserslam {
 // When a scan updates the filter (GMapping processes a scan only after the robot moved
 // linearUpdate or turned angularUpdate, or temporalUpdate seconds passed). Any enabled
 // criterion triggers; the first scan always updates.
+//
+// The defaults are GMapping's (ROS gmapping's 1.0 m / 0.5 rad). On the real logs they are as
+// accurate as 0.5 m / 0.25 rad (slightly better: CSAIL 0.0375 vs 0.0376 m, ACES 0.0487 vs
+// 0.0537, Intel 0.0229 vs 0.0231 after the back end) at half the updates, so about half the
+// filter's time (docs/slam.md).
 struct UpdatePolicyOptions {
-  double linear_update_m = 0.5;      // linearUpdate (ROS default 1.0)
-  double angular_update_rad = 0.25;  // angularUpdate (ROS default 0.5)
-  double temporal_update_s = 0.0;    // temporalUpdate; <= 0 disables (GMapping: -1)
-  std::size_t every_nth_scan = 0;    // no GMapping equivalent; 0 disables, 1 updates every scan
+  double linear_update_m = 1.0;     // linearUpdate
+  double angular_update_rad = 0.5;  // angularUpdate
+  double temporal_update_s = 0.0;   // temporalUpdate; <= 0 disables (GMapping: -1)
+  std::size_t every_nth_scan = 0;   // no GMapping equivalent; 0 disables, 1 updates every scan
 
   template <typename Visitor>
   void visit(Visitor& v) {
