@@ -66,12 +66,14 @@ DistanceField::DistanceField(double resolution_m, const DistanceFieldOptions& op
   kernel->radius_cells = static_cast<int>(std::ceil(max_cells));
   require(kernel->radius_cells <= 200, "max_distance_m", "must be at most 200 cells");
   const int side = kernel->radius_cells + 1;
-  kernel->code_by_offset.resize(static_cast<std::size_t>(side * side));
+  const auto side_cells = static_cast<std::size_t>(side);
+  kernel->code_by_offset.resize(side_cells * side_cells);
   for (int dy = 0; dy < side; ++dy) {
     for (int dx = 0; dx < side; ++dx) {
       const double cells = std::hypot(dx, dy);
       const double code = std::round(cells / max_cells * kFar);
-      kernel->code_by_offset[static_cast<std::size_t>(dy * side + dx)] =
+      kernel->code_by_offset[static_cast<std::size_t>(dy) * side_cells +
+                             static_cast<std::size_t>(dx)] =
           static_cast<Code>(std::min<double>(code, kFar));
     }
   }

@@ -125,8 +125,9 @@ class DistanceField {
     // Unit normal of each quantised surface angle (the matcher reads one per point and step).
     std::vector<Eigen::Vector2d> normals;
     Code at(int dx, int dy) const {
-      return code_by_offset[static_cast<std::size_t>(std::abs(dy) * (radius_cells + 1) +
-                                                     std::abs(dx))];
+      return code_by_offset[static_cast<std::size_t>(std::abs(dy)) *
+                                static_cast<std::size_t>(radius_cells + 1) +
+                            static_cast<std::size_t>(std::abs(dx))];
     }
   };
   // Whether the kernel's disc around `cell` lies in one tile (the common case, about half the

@@ -20,7 +20,7 @@ class TiledLayer {
   static constexpr int kTileBits = 6;
   static constexpr int kTileSize = 1 << kTileBits;
   static constexpr int kTileMask = kTileSize - 1;
-  using Tile = std::array<Value, kTileSize * kTileSize>;
+  using Tile = std::array<Value, static_cast<std::size_t>(kTileSize) * kTileSize>;
 
   explicit TiledLayer(Value fill) : fill_(fill) {}
 
