@@ -1,10 +1,11 @@
 // Lawn accuracy sweep: the thesis's two experiments (table by level 2D mapping, flower bed by
 // 2D mapping with 3D perception) on the simulator's `lawn` scenario over many seeds, at GPS
 // noise 2, 5, 20 and 50 cm, with and without refining the station poses by matching level
-// scans, plus the moved-bed second pass. Prints report.md (mean and worst per setting) and
-// writes it with the PNGs and metrics.json to the output folder.
+// scans, plus the moved-bed second pass. --gps picks the noise levels (m, comma-separated). Prints
+// report.md (mean and worst per setting) and writes it with the PNGs and metrics.json to the output
+// folder.
 //
-//   lawn_accuracy_runner [--seeds N] [--out DIR] [--scenario-placement]
+//   lawn_accuracy_runner [--seeds N] [--out DIR] [--gps 0.02,0.5]
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -17,7 +18,6 @@ int main(int argc, char** argv) {
   laserslam::LawnExperimentOptions options;
   options.seeds = 10;
   options.gps_noise_m = {0.02, 0.05, 0.20, 0.50};
-  options.scenario_placement = false;
   std::string out = "lawn_accuracy";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -25,10 +25,16 @@ int main(int argc, char** argv) {
       options.seeds = std::atoi(argv[++i]);
     } else if (arg == "--out" && i + 1 < argc) {
       out = argv[++i];
-    } else if (arg == "--scenario-placement") {
-      options.scenario_placement = true;
+    } else if (arg == "--gps" && i + 1 < argc) {
+      options.gps_noise_m.clear();
+      for (char* p = argv[++i]; *p != '\0';) {
+        char* end = nullptr;
+        options.gps_noise_m.push_back(std::strtod(p, &end));
+        if (end == p) break;
+        p = *end == ',' ? end + 1 : end;
+      }
     } else {
-      std::fprintf(stderr, "usage: %s [--seeds N] [--out DIR] [--scenario-placement]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--seeds N] [--out DIR] [--gps 0.02,0.05,...]\n", argv[0]);
       return 2;
     }
   }

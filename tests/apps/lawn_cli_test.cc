@@ -2,6 +2,7 @@
 // gimbal input it refuses.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "support/test_support.h"
@@ -50,6 +51,69 @@ TEST(LawnCli, MapsTheSimulatedLawnWithLayersObjectsAndMetrics) {
   EXPECT_NE(metrics.find("\"level_scans\": 18"), std::string::npos) << metrics;
 }
 
+// metrics.json's number under `key` (the flat file, one key a line).
+double metric(const std::string& metrics, const std::string& key) {
+  const std::size_t at = metrics.find("\"" + key + "\": ");
+  EXPECT_NE(at, std::string::npos) << key << " in " << metrics;
+  if (at == std::string::npos) return 0.0;
+  return std::stod(metrics.substr(at + key.size() + 4));
+}
+
+TEST(LawnCli, ObjectsAreInTheScenariosDatumFrameAndMeasuredAgainstItsTruth) {
+  TemporaryDirectory dir;
+  simulate_lawn(dir / "sim");
+  const auto result = run_cli(
+      {"lawn", "--input", (dir / "sim").string(), "--out", (dir / "out").string(), "--quiet"});
+  ASSERT_EQ(result.exit_code, 0) << result.error;
+  const std::string metrics = read_text_file(dir / "out" / "metrics.json");
+  EXPECT_NE(metrics.find("\"map_frame\": \"enu_scenario_datum\""), std::string::npos) << metrics;
+  EXPECT_DOUBLE_EQ(metric(metrics, "origin_latitude_deg"), 48.137);
+  // The scenario as shipped: table and flower bed found where the world has them, at size.
+  EXPECT_NE(metrics.find("\"truth_table_found\": true"), std::string::npos) << metrics;
+  EXPECT_NE(metrics.find("\"truth_flower_bed_found\": true"), std::string::npos) << metrics;
+  EXPECT_LT(std::abs(metric(metrics, "truth_table_length_error_mm")), 10.0);
+  EXPECT_LT(std::abs(metric(metrics, "truth_table_width_error_mm")), 10.0);
+  EXPECT_LT(std::abs(metric(metrics, "truth_flower_bed_length_error_mm")), 15.0);
+  EXPECT_LT(std::abs(metric(metrics, "truth_flower_bed_width_error_mm")), 15.0);
+  EXPECT_LT(metric(metrics, "truth_table_center_error_mm"), 30.0);
+  EXPECT_LT(metric(metrics, "truth_flower_bed_center_error_mm"), 30.0);
+
+  // Without the scenario file: the first fix's frame, said so, and no truth to compare with.
+  std::filesystem::remove(dir / "sim" / "scenario.yaml");
+  const auto bare = run_cli(
+      {"lawn", "--input", (dir / "sim").string(), "--out", (dir / "bare").string(), "--quiet"});
+  ASSERT_EQ(bare.exit_code, 0) << bare.error;
+  EXPECT_NE(bare.error.find("first GPS fix"), std::string::npos) << bare.error;
+  const std::string bare_metrics = read_text_file(dir / "bare" / "metrics.json");
+  EXPECT_NE(bare_metrics.find("\"map_frame\": \"enu_first_fix\""), std::string::npos);
+  EXPECT_EQ(bare_metrics.find("truth_table"), std::string::npos);
+  EXPECT_NE(metric(bare_metrics, "origin_latitude_deg"), 48.137);
+
+  // A configured datum wins over the scenario's.
+  const auto configured =
+      run_cli({"lawn", "--input", (dir / "sim").string(), "--out", (dir / "configured").string(),
+               "--quiet", "--set", "job.poses.origin_lat_lon_alt=[48.137,11.575,520]"});
+  ASSERT_EQ(configured.exit_code, 0) << configured.error;
+  const std::string configured_metrics = read_text_file(dir / "configured" / "metrics.json");
+  EXPECT_NE(configured_metrics.find("\"map_frame\": \"enu_configured_datum\""), std::string::npos);
+  EXPECT_DOUBLE_EQ(metric(configured_metrics, "origin_latitude_deg"), 48.137);
+}
+
+TEST(LawnCli, MalformedScenarioDatumFailsNamingTheFileAndKey) {
+  TemporaryDirectory dir;
+  simulate_lawn(dir / "sim");
+  const std::string scenario = read_text_file(dir / "sim" / "scenario.yaml");
+  write_text_file(
+      dir / "sim" / "scenario.yaml",
+      replace_line(scenario, "    origin_lat_lon_alt:", "    origin_lat_lon_alt: [48.1]"));
+  const auto result =
+      run_cli({"lawn", "--input", (dir / "sim").string(), "--out", (dir / "out").string()});
+  EXPECT_EQ(result.exit_code, 3) << result.error;
+  EXPECT_NE(result.error.find("scenario.yaml"), std::string::npos) << result.error;
+  EXPECT_NE(result.error.find("origin_lat_lon_alt"), std::string::npos) << result.error;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "metrics.json"));
+}
+
 TEST(LawnCli, ScanWithoutGimbalAngleFailsNamingTheScansLine) {
   TemporaryDirectory dir;
   simulate_lawn(dir / "sim");
@@ -82,17 +146,16 @@ TEST(LawnCli, GimbalAngleOutOfRangeFailsNamingTheScansLine) {
 
 TEST(LawnCli, ExperimentLawnWritesTheReportBesideTheThesis) {
   TemporaryDirectory dir;
-  const auto result =
-      run_cli({"experiment", "lawn", "--out", (dir / "exp").string(), "--seeds", "1", "--quiet",
-               "--set", "gps_noise_m=[0.02]", "--set", "scenario_placement=false", "--set",
-               "refinement_runs=false", "--set", "moved_bed_pass=false"});
+  const auto result = run_cli({"experiment", "lawn", "--out", (dir / "exp").string(), "--seeds",
+                               "1", "--quiet", "--set", "gps_noise_m=[0.02]", "--set",
+                               "refinement_runs=false", "--set", "moved_bed_pass=false"});
   ASSERT_EQ(result.exit_code, 0) << result.error;
   const std::string report = read_text_file(dir / "exp" / "report.md");
   EXPECT_NE(report.find("| 1050 × 350 | 1043 × 350 |"), std::string::npos) << report;
   const std::string metrics = read_text_file(dir / "exp" / "metrics.json");
-  EXPECT_NE(metrics.find("\"seen_gps_2cm_table_worst_error_mm\""), std::string::npos);
-  EXPECT_NE(metrics.find("\"seen_gps_2cm_bed_worst_error_mm\""), std::string::npos);
-  EXPECT_TRUE(std::filesystem::exists(dir / "exp" / "seen_gps_2cm_tilted.png"));
+  EXPECT_NE(metrics.find("\"gps_2cm_table_worst_error_mm\""), std::string::npos);
+  EXPECT_NE(metrics.find("\"gps_2cm_bed_worst_error_mm\""), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir / "exp" / "gps_2cm_tilted.png"));
   const auto bad =
       run_cli({"experiment", "lawn", "--out", (dir / "bad").string(), "--set", "gps_noise_m=[-1]"});
   EXPECT_EQ(bad.exit_code, 2) << bad.error;

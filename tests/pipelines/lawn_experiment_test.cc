@@ -11,22 +11,21 @@ TEST(LawnExperiment, TableAndFlowerBedSizesOnTheSimulatedLawnForTwoSeeds) {
   LawnExperimentOptions options;
   options.seeds = 2;
   options.gps_noise_m = {0.02};
-  options.scenario_placement = false;
   options.refinement_runs = false;
   options.moved_bed_pass = true;
   const LawnExperimentResult result = run_lawn_experiment(options);
   const Metrics& m = result.metrics;
   // Experiment 1, level 2D mapping: the table (1050 × 350 mm) within ±10 mm in both runs.
-  EXPECT_EQ(m.number("seen_gps_2cm_table_found_runs"), 2.0);
-  EXPECT_LE(m.number("seen_gps_2cm_table_worst_error_mm"), 10.0);
-  EXPECT_LE(m.number("seen_gps_2cm_table_center_rms_error_mm"), 30.0);
+  EXPECT_EQ(m.number("gps_2cm_table_found_runs"), 2.0);
+  EXPECT_LE(m.number("gps_2cm_table_worst_error_mm"), 10.0);
+  EXPECT_LE(m.number("gps_2cm_table_center_rms_error_mm"), 30.0);
   // Experiment 2, with 3D perception: the flower bed (2280 × 1030 mm) within ±15 mm...
-  EXPECT_EQ(m.number("seen_gps_2cm_bed_found_runs"), 2.0);
-  EXPECT_LE(m.number("seen_gps_2cm_bed_worst_error_mm"), 15.0);
+  EXPECT_EQ(m.number("gps_2cm_bed_found_runs"), 2.0);
+  EXPECT_LE(m.number("gps_2cm_bed_worst_error_mm"), 15.0);
   // ...and nothing at its place in the level scans alone.
-  EXPECT_EQ(m.number("seen_level_only_runs"), 2.0);
-  EXPECT_EQ(m.number("seen_bed_seen_level_only_runs"), 0.0);
-  EXPECT_FALSE(m.contains("seen_gps_2cm_bed_refined_found_runs"));
+  EXPECT_EQ(m.number("level_only_runs"), 2.0);
+  EXPECT_EQ(m.number("bed_seen_level_only_runs"), 0.0);
+  EXPECT_FALSE(m.contains("gps_2cm_bed_refined_found_runs"));
   // A second pass with the bed moved: found at the new place only.
   EXPECT_EQ(m.number("moved_bed_passes"), 2.0);
   EXPECT_EQ(m.number("moved_bed_found_at_new_place"), 1.0);

@@ -10,6 +10,7 @@
 #include "laserslam/pipelines/lawn_experiment.h"
 #include "laserslam/pipelines/lawn_input.h"
 #include "laserslam/pipelines/lawn_job.h"
+#include "laserslam/pipelines/lawn_truth.h"
 
 namespace laserslam::cli {
 namespace {
@@ -68,17 +69,42 @@ void add_lawn_command(CLI::App& app) {
     if (arguments->level_only) options.job.use_tilted_scans = false;
     if (arguments->refine) options.job.refine_with_level_scans = true;
     const LawnInput input = read_lawn_input(arguments->input, options.input);
+    // The map frame: east-north-up at a fixed datum (the configured one, else the one the
+    // simulator wrote beside the logs), so that objects keep their coordinates across runs;
+    // without one, at the first GPS fix.
+    const std::optional<LawnScenarioInfo> scenario = read_lawn_scenario(arguments->input);
+    std::string frame = "enu_configured_datum";
+    auto& origin = options.job.poses.origin_lat_lon_alt;
+    if (origin.empty() && scenario && scenario->datum) {
+      origin = {scenario->datum->latitude_deg, scenario->datum->longitude_deg,
+                scenario->datum->altitude_m};
+      frame = "enu_scenario_datum";
+    } else if (origin.empty()) {
+      frame = "enu_first_fix";
+      std::fprintf(stderr,
+                   "lawn: no datum configured (job.poses.origin_lat_lon_alt) and no "
+                   "scenario.yaml in the input: the map frame is east-north-up at the first GPS "
+                   "fix\n");
+    }
+    // Simulator truth is in the world frame, east-north-up at the scenario's datum.
+    const bool truth_comparable =
+        scenario && scenario->datum &&
+        origin == std::vector<double>{scenario->datum->latitude_deg, scenario->datum->longitude_deg,
+                                      scenario->datum->altitude_m};
     prepare_output_directory(arguments->out);
     ProgressReporter progress("lawn", "scans", !arguments->quiet);
-    const LawnJobResult result = run_lawn_job(input, options.job, progress.callback());
+    LawnJobResult result = run_lawn_job(input, options.job, progress.callback());
     progress.finish();
+    result.metrics.set("map_frame", frame);
+    if (truth_comparable) add_truth_metrics(result.metrics, result.objects, scenario->objects);
     write_lawn_outputs(arguments->out, result, options.job);
     if (!arguments->quiet) {
       std::size_t low = 0;
       for (const auto& object : result.objects) low += object.layer == LawnLayer::kLowObject;
-      std::printf("%zu scans at %zu scan points, %zu objects (%zu low), written to %s\n",
-                  input.scans.size(), result.stations.size(), result.objects.size(), low,
-                  arguments->out.c_str());
+      std::printf(
+          "%zu scans at %zu scan points, %zu objects (%zu low) in frame %s, written to %s\n",
+          input.scans.size(), result.stations.size(), result.objects.size(), low, frame.c_str(),
+          arguments->out.c_str());
     }
   });
 }

@@ -34,27 +34,18 @@ struct Truth {
   double width_mm;
 };
 
-// Where the table and the bed stand in one run of the experiment.
+// Where the table and the bed stand (the scenario's places).
 struct Placement {
-  std::string name;  // key prefix and report heading
-  std::string title;
   Eigen::Vector3d table;  // x, y, yaw_deg
   Eigen::Vector3d bed;
 };
 
-ScenarioOptions lawn_scenario(const Placement& place, std::uint64_t seed, double gps_noise_m,
-                              double range_noise_m) {
+ScenarioOptions lawn_scenario(std::uint64_t seed, double gps_noise_m, double range_noise_m) {
   ScenarioOptions o = scenario_defaults("lawn");
   o.seed = seed;
   o.gps.vertical_noise_m *= gps_noise_m / o.gps.horizontal_noise_m;
   o.gps.horizontal_noise_m = gps_noise_m;
   o.laser.range_noise_m = range_noise_m;
-  o.lawn.table_x_m = place.table.x();
-  o.lawn.table_y_m = place.table.y();
-  o.lawn.table_yaw_deg = place.table.z();
-  o.lawn.flower_bed_x_m = place.bed.x();
-  o.lawn.flower_bed_y_m = place.bed.y();
-  o.lawn.flower_bed_yaw_deg = place.bed.z();
   return o;
 }
 
@@ -221,7 +212,7 @@ PlacementRun run_placement(const LawnExperimentOptions& options, const Placement
     std::vector<Measured> beds[2];
     for (int k = 0; k < options.seeds; ++k) {
       const std::uint64_t seed = options.first_seed + static_cast<std::uint64_t>(k);
-      const ScenarioOptions scenario = lawn_scenario(place, seed, gps, options.range_noise_m);
+      const ScenarioOptions scenario = lawn_scenario(seed, gps, options.range_noise_m);
       const LawnInput input = simulate(scenario);
       for (const int refine : {0, 1}) {
         if (refine == 1 && !options.refinement_runs) continue;
@@ -238,7 +229,7 @@ PlacementRun run_placement(const LawnExperimentOptions& options, const Placement
         const LawnJobResult tilted = run_lawn_job(input, job);
         beds[refine].push_back(measure(tilted, LawnLayer::kLowObject, bed));
         const bool first = k == 0;
-        const std::string tag = place.name + "_" + key_for(gps) + (refine == 1 ? "_refined" : "");
+        const std::string tag = key_for(gps) + (refine == 1 ? "_refined" : "");
         if (first && (gps == options.gps_noise_m.front() || gps == options.gps_noise_m.back())) {
           result.images.emplace_back(tag + "_level.png", picture(level));
           result.images.emplace_back(tag + "_tilted.png", picture(tilted));
@@ -263,7 +254,7 @@ PlacementRun run_placement(const LawnExperimentOptions& options, const Placement
 void report_placement(std::ostringstream& report, Metrics& metrics, const Placement& place,
                       const PlacementRun& run, const LawnExperimentOptions& options) {
   for (const auto& row : run.rows) {
-    const std::string key = place.name + "_" + key_for(row.gps);
+    const std::string key = key_for(row.gps);
     add_stats(metrics, key + "_table", row.table[0]);
     add_stats(metrics, key + "_bed", row.bed[0]);
     if (options.refinement_runs) {
@@ -271,13 +262,13 @@ void report_placement(std::ostringstream& report, Metrics& metrics, const Placem
       add_stats(metrics, key + "_bed_refined", row.bed[1]);
     }
   }
-  metrics.set(place.name + "_bed_seen_level_only_runs", run.bed_seen_level_only);
-  metrics.set(place.name + "_level_only_runs", run.level_only_runs);
+  metrics.set("bed_seen_level_only_runs", run.bed_seen_level_only);
+  metrics.set("level_only_runs", run.level_only_runs);
   const auto at = [](const Eigen::Vector3d& p) {
     return "(" + mm(p.x(), 2) + ", " + mm(p.y(), 2) + ") m, " + mm(p.z(), 0) + "°";
   };
-  report << "## " << place.title << "\n\nTable at " << at(place.table) << "; flower bed at "
-         << at(place.bed) << ".\n\n"
+  report << "## The scenario as shipped\n\nTable at " << at(place.table) << "; flower bed at "
+         << at(place.bed) << " (every face of both is seen by some scan point).\n\n"
          << "### Our measurement beside the thesis's (first seed, GPS "
          << mm(100.0 * options.gps_noise_m.front(), 0) << " cm, no refinement)\n\n"
          << "| object | true (mm) | thesis (mm) | laserslam (mm) |\n|---|---|---|---|\n"
@@ -322,18 +313,10 @@ LawnExperimentResult run_lawn_experiment(const LawnExperimentOptions& options,
   options.validate();
   const auto start = std::chrono::steady_clock::now();
   const ScenarioOptions defaults = scenario_defaults("lawn");
-  std::vector<Placement> places = {{"seen",
-                                    "Placement with every face seen by some scan point",
-                                    {options.table_x_m, options.table_y_m, options.table_yaw_deg},
-                                    {options.bed_x_m, options.bed_y_m, options.bed_yaw_deg}}};
-  if (options.scenario_placement) {
-    places.push_back(
-        {"scenario",
-         "The scenario's own placement (some faces never seen)",
-         {defaults.lawn.table_x_m, defaults.lawn.table_y_m, defaults.lawn.table_yaw_deg},
-         {defaults.lawn.flower_bed_x_m, defaults.lawn.flower_bed_y_m,
-          defaults.lawn.flower_bed_yaw_deg}});
-  }
+  const Placement place{
+      {defaults.lawn.table_x_m, defaults.lawn.table_y_m, defaults.lawn.table_yaw_deg},
+      {defaults.lawn.flower_bed_x_m, defaults.lawn.flower_bed_y_m,
+       defaults.lawn.flower_bed_yaw_deg}};
   LawnExperimentResult result;
   Metrics& metrics = result.metrics;
   std::ostringstream report;
@@ -348,12 +331,10 @@ LawnExperimentResult run_lawn_experiment(const LawnExperimentOptions& options,
          << "(SimpleScanMatcher, prior from the scatter of the station's fixes). Sizes are "
          << "fitted rectangles (least-squares sides on the face points). The thesis measured the "
          << "table as 1043 × 350 mm (-7 / 0) and the flower bed as 2265 × 1014 mm (-15 / -16).\n\n";
-  const int total = static_cast<int>(places.size() * options.gps_noise_m.size()) * options.seeds;
+  const int total = static_cast<int>(options.gps_noise_m.size()) * options.seeds;
   int done = 0;
-  for (const auto& place : places) {
-    const PlacementRun run = run_placement(options, place, result, done, total, progress);
-    report_placement(report, metrics, place, run, options);
-  }
+  const PlacementRun run = run_placement(options, place, result, done, total, progress);
+  report_placement(report, metrics, place, run, options);
   metrics.set("seeds", options.seeds);
   metrics.set("range_noise_m", options.range_noise_m);
   metrics.set("thesis_table_length_mm", kThesisTableLengthMm);
@@ -363,10 +344,8 @@ LawnExperimentResult run_lawn_experiment(const LawnExperimentOptions& options,
 
   if (options.moved_bed_pass) {
     // Part 3: the same garden mapped again 5 minutes later with the bed moved.
-    const Placement& place = places.front();
     const double gps = options.gps_noise_m.front();
-    const ScenarioOptions first =
-        lawn_scenario(place, options.first_seed, gps, options.range_noise_m);
+    const ScenarioOptions first = lawn_scenario(options.first_seed, gps, options.range_noise_m);
     LawnInput input = simulate(first);
     ScenarioOptions second = first;
     second.seed = options.first_seed + 1000;
@@ -394,7 +373,7 @@ LawnExperimentResult run_lawn_experiment(const LawnExperimentOptions& options,
     metrics.set("moved_bed_new_footprint_low_cells", new_cells);
     result.images.emplace_back("moved_bed_two_passes.png", picture(both));
     report << "## Repeated passes: the flower bed moved between two passes\n\n"
-           << "Pass 1 as above (seen placement, first seed); pass 2, 5 min later, with the bed at ("
+           << "Pass 1 as above (first seed); pass 2, 5 min later, with the bed at ("
            << mm(options.moved_bed_x_m, 2) << ", " << mm(options.moved_bed_y_m, 2) << ") m turned "
            << mm(options.moved_bed_yaw_deg, 0)
            << "°. Passes found: " << both.metrics.number("passes") << ". Found at the new place: "
@@ -404,7 +383,7 @@ LawnExperimentResult run_lawn_experiment(const LawnExperimentOptions& options,
            << "; low-object cells left in the old footprint: " << old_cells
            << " (new footprint: " << new_cells << "). Picture: moved_bed_two_passes.png.\n\n";
   }
-  report << "## Pictures\n\n`<placement>_gps_<noise>[_refined]_level.png`: level scans only; "
+  report << "## Pictures\n\n`gps_<noise>[_refined]_level.png`: level scans only; "
          << "`..._tilted.png`: with the tilted scans. Grey unknown, green free/mowable, orange "
          << "low object, black obstacle; red: fitted rectangles of low objects, blue: of "
          << "obstacles, purple: outlines; blue dots: scan points.\n";

@@ -21,22 +21,12 @@ struct LawnExperimentOptions {
   std::uint64_t first_seed = 1;
   std::vector<double> gps_noise_m = {0.02, 0.05, 0.20, 0.50};
   double range_noise_m = 0.01;  // LMS200-like
-  // Where the table and the flower bed stand. The scenario's own places leave faces that no scan
-  // point sees (the laser looks along the mower's path, and a tilted scan only looks down
-  // straight ahead): the table's north face, the bed's north and south faces; there a size is
-  // only bounded by the seen faces' ends. The experiment runs this placement, in which the scan
-  // points see every face, and, when `scenario_placement` is set, the scenario's own as well.
-  double table_x_m = 6.0;
-  double table_y_m = 7.0;
-  double table_yaw_deg = 90.0;
-  double bed_x_m = 11.0;
-  double bed_y_m = 5.0;
-  double bed_yaw_deg = 45.0;
-  bool scenario_placement = true;
+  // The table and the flower bed stand where the scenario puts them (sim/scenario_options.h
+  // LawnOptions: placed so that the route's scan points see every face of both).
   // Also run every setting with the station poses refined by matching level scans (slow: the
   // pairwise matches dominate the experiment's time).
   bool refinement_runs = true;
-  // Part 3: the flower bed's place in a second pass (the first has it at bed_x/y/yaw).
+  // Part 3: the flower bed's place in a second pass (the first has it at the scenario's).
   bool moved_bed_pass = true;
   double moved_bed_x_m = 9.0;
   double moved_bed_y_m = 7.0;
@@ -50,13 +40,6 @@ struct LawnExperimentOptions {
     v("first_seed", first_seed);
     v("gps_noise_m", gps_noise_m);
     v("range_noise_m", range_noise_m);
-    v("table_x_m", table_x_m);
-    v("table_y_m", table_y_m);
-    v("table_yaw_deg", table_yaw_deg);
-    v("bed_x_m", bed_x_m);
-    v("bed_y_m", bed_y_m);
-    v("bed_yaw_deg", bed_yaw_deg);
-    v("scenario_placement", scenario_placement);
     v("refinement_runs", refinement_runs);
     v("moved_bed_pass", moved_bed_pass);
     v("moved_bed_x_m", moved_bed_x_m);

@@ -119,7 +119,7 @@ struct Context {
     };
     for (std::size_t i = station.first_scan; i < station.end_scan; ++i) {
       const bool level = is_level(input.scans[i], options.stations);
-      if (!level && !options.use_tilted_scans) continue;
+      if (!level && !options.use_tilted_scans && !options.refine_with_tilted_scans) continue;
       const ProjectedScan projected = project(i);
       for (const auto& p : projected.points) {
         if (p.height_class == HeightClass::kGround) continue;

@@ -60,8 +60,11 @@ struct LawnJobOptions {
   StationRefinementOptions refinement;
   double refine_min_prior_sigma_m = 0.005;
   double refine_min_prior_sigma_rad = 0.001;
-  // With tilted scans, their hits join the match where a station saw one place (a cell of this
-  // size) at heights spanning at least refine_vertical_extent_m: vertical faces and posts.
+  // The tilted scans' hits join the match (always when the map uses them; with
+  // refine_with_tilted_scans also for a level-only map: the mower stood still for all scans of
+  // a station) where a station saw one place (a cell of this size) at heights spanning at least
+  // refine_vertical_extent_m: vertical faces and posts.
+  bool refine_with_tilted_scans = false;
   double refine_vertical_cell_m = 0.05;
   double refine_vertical_extent_m = 0.05;
   SimpleScanMatcherOptions matcher;
@@ -82,6 +85,7 @@ struct LawnJobOptions {
     v("refinement", refinement);
     v("refine_min_prior_sigma_m", refine_min_prior_sigma_m);
     v("refine_min_prior_sigma_rad", refine_min_prior_sigma_rad);
+    v("refine_with_tilted_scans", refine_with_tilted_scans);
     v("refine_vertical_cell_m", refine_vertical_cell_m);
     v("refine_vertical_extent_m", refine_vertical_extent_m);
     v("matcher", matcher);

@@ -20,14 +20,18 @@ namespace laserslam {
 enum class Platform { kWalker, kMower, kRobot };
 
 // Where the lawn's objects stand (the lawn experiments move the flower bed between passes).
+// The defaults put every face of both in sight of some scan point of the route
+// (lawn_scan_points): a level scan looks along the mower's path, a tilted one down ahead of it,
+// so the table stands along the path (its long faces seen from the west and the east stations)
+// and the bed turned 45° between the southern and eastern legs.
 struct LawnOptions {
-  double table_x_m = 5.0;
-  double table_y_m = 9.0;
-  double table_yaw_deg = 0.0;
+  double table_x_m = 6.0;
+  double table_y_m = 7.0;
+  double table_yaw_deg = 90.0;
   double table_height_m = 0.75;
-  double flower_bed_x_m = 10.5;
+  double flower_bed_x_m = 11.0;
   double flower_bed_y_m = 5.0;
-  double flower_bed_yaw_deg = 0.0;
+  double flower_bed_yaw_deg = 45.0;
 
   template <typename Visitor>
   void visit(Visitor& v) {

@@ -1,0 +1,91 @@
+#include "laserslam/pipelines/lawn_truth.h"
+
+#include "laserslam/common/error.h"
+#include "laserslam/io/yaml_file.h"
+
+namespace laserslam {
+namespace {
+
+std::vector<double> numbers(const YAML::Node& node, std::size_t count, const std::string& file,
+                            const std::string& key) {
+  if (!node || !node.IsSequence() || node.size() != count) {
+    throw InputError(file, 0, key, "needs a list of " + std::to_string(count) + " numbers");
+  }
+  std::vector<double> values;
+  try {
+    for (const auto& value : node) values.push_back(value.as<double>());
+  } catch (const YAML::Exception&) {
+    throw InputError(file, 0, key, "needs a list of " + std::to_string(count) + " numbers");
+  }
+  return values;
+}
+
+double number(const YAML::Node& node, const std::string& file, const std::string& key) {
+  try {
+    if (node) return node.as<double>();
+  } catch (const YAML::Exception&) {
+  }
+  throw InputError(file, 0, key, "needs a number");
+}
+
+}  // namespace
+
+std::optional<LawnScenarioInfo> read_lawn_scenario(const std::filesystem::path& directory) {
+  const std::filesystem::path path = directory / "scenario.yaml";
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  const YAML::Node root = load_yaml_file(path);
+  const std::string file = path.string();
+  LawnScenarioInfo info;
+  info.file = path;
+  if (const YAML::Node origin = root["sensors"]["gps"]["origin_lat_lon_alt"]) {
+    const auto v = numbers(origin, 3, file, "sensors.gps.origin_lat_lon_alt");
+    info.datum = GeodeticPoint{v[0], v[1], v[2]};
+  }
+  const YAML::Node dims = root["dimensions"];
+  const auto object = [&](const char* key, const char* size_key, const std::string& name,
+                          LawnLayer layer) {
+    const YAML::Node node = dims[key];
+    if (!node) return;
+    const std::string prefix = std::string("dimensions.") + key + ".";
+    const auto size = numbers(node[size_key], 2, file, prefix + size_key);
+    const auto center = numbers(node["center_m"], 2, file, prefix + "center_m");
+    info.objects.push_back({name,
+                            layer,
+                            {center[0], center[1]},
+                            size[0],
+                            size[1],
+                            number(node["yaw_deg"], file, prefix + "yaw_deg")});
+  };
+  if (dims) {
+    object("table", "top_size_m", "table", LawnLayer::kObstacle);
+    object("flower_bed", "size_m", "flower_bed", LawnLayer::kLowObject);
+  }
+  return info;
+}
+
+void add_truth_metrics(Metrics& metrics, const std::vector<LawnObject>& objects,
+                       const std::vector<LawnTruthObject>& truth, double match_radius_m) {
+  for (const auto& t : truth) {
+    const LawnObject* best = nullptr;
+    double best_distance = match_radius_m;
+    for (const auto& object : objects) {
+      if (object.layer != t.layer) continue;
+      const double d = (object.fitted.rectangle.center_m - t.center_m).norm();
+      if (d < best_distance) {
+        best_distance = d;
+        best = &object;
+      }
+    }
+    const std::string key = "truth_" + t.name;
+    metrics.set(key + "_found", best != nullptr);
+    if (best == nullptr) continue;
+    const auto& r = best->fitted.rectangle;
+    metrics.set(key + "_length_m", r.length_m);
+    metrics.set(key + "_width_m", r.width_m);
+    metrics.set(key + "_length_error_mm", 1000.0 * (r.length_m - t.length_m));
+    metrics.set(key + "_width_error_mm", 1000.0 * (r.width_m - t.width_m));
+    metrics.set(key + "_center_error_mm", 1000.0 * best_distance);
+  }
+}
+
+}  // namespace laserslam
