@@ -42,30 +42,35 @@ TEST(StationRefinement, PlacesStationsRelativeToEachOtherToAFewMillimetres) {
   std::vector<StationPoints> stations;
   for (std::size_t s = 0; s < truth.size(); ++s)
     stations.push_back(station_at(truth[s], errors[s], static_cast<unsigned>(s + 1)));
-  const StationRefinement refined = refine_stations(stations, SimpleScanMatcher(), {});
-  ASSERT_EQ(refined.corrections.size(), truth.size());
-  // Errors relative to the set's mean error: GPS spreads them over centimetres...
-  const auto spread = [&](const std::vector<Eigen::Vector2d>& estimates) {
-    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-    for (std::size_t s = 0; s < truth.size(); ++s) mean += estimates[s] - truth[s];
-    mean /= static_cast<double>(truth.size());
-    double worst = 0.0;
-    for (std::size_t s = 0; s < truth.size(); ++s)
-      worst = std::max(worst, (estimates[s] - truth[s] - mean).norm());
-    return std::pair{worst, mean.norm()};
-  };
-  std::vector<Eigen::Vector2d> before;
-  std::vector<Eigen::Vector2d> after;
-  for (std::size_t s = 0; s < truth.size(); ++s) {
-    before.push_back(stations[s].center);
-    after.push_back(stations[s].center + refined.corrections[s].translation());
-    EXPECT_GT(refined.matched_pairs[s], 0U) << s;
+  // Plain least squares and with the pairs reweighted robustly: the same on consistent matches.
+  for (const double robust : {0.0, 0.03}) {
+    StationRefinementOptions options;
+    options.robust_pair_m = robust;
+    const StationRefinement refined = refine_stations(stations, SimpleScanMatcher(), options);
+    ASSERT_EQ(refined.corrections.size(), truth.size());
+    // Errors relative to the set's mean error: GPS spreads them over centimetres...
+    const auto spread = [&](const std::vector<Eigen::Vector2d>& estimates) {
+      Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+      for (std::size_t s = 0; s < truth.size(); ++s) mean += estimates[s] - truth[s];
+      mean /= static_cast<double>(truth.size());
+      double worst = 0.0;
+      for (std::size_t s = 0; s < truth.size(); ++s)
+        worst = std::max(worst, (estimates[s] - truth[s] - mean).norm());
+      return std::pair{worst, mean.norm()};
+    };
+    std::vector<Eigen::Vector2d> before;
+    std::vector<Eigen::Vector2d> after;
+    for (std::size_t s = 0; s < truth.size(); ++s) {
+      before.push_back(stations[s].center);
+      after.push_back(stations[s].center + refined.corrections[s].translation());
+      EXPECT_GT(refined.matched_pairs[s], 0U) << s;
+    }
+    EXPECT_GT(spread(before).first, 0.08);
+    // ...matching brings them within millimetres of one another, and the set stays about where
+    // GPS put it (the mean error, under 2 cm here, is not matching's to remove).
+    EXPECT_LT(spread(after).first, 0.01) << robust;
+    EXPECT_LT(spread(after).second, 0.03) << robust;
   }
-  EXPECT_GT(spread(before).first, 0.08);
-  // ...matching brings them within millimetres of one another, and the set stays about where
-  // GPS put it (the mean error, under 2 cm here, is not matching's to remove).
-  EXPECT_LT(spread(after).first, 0.01);
-  EXPECT_LT(spread(after).second, 0.03);
 }
 
 TEST(StationRefinement, AStationWithNothingInCommonKeepsItsGpsPose) {

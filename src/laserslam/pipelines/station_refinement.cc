@@ -37,6 +37,7 @@ void StationRefinementOptions::validate() const {
   require_in_range(iterations, 1, 50, "iterations");
   require_positive(max_pair_distance_m, "max_pair_distance_m");
   require_in_range(information_scale, 1e-6, 1.0, "information_scale");
+  require_non_negative(robust_pair_m, "robust_pair_m");
 }
 
 StationRefinement refine_stations(const std::vector<StationPoints>& stations,
@@ -67,6 +68,14 @@ StationRefinement refine_stations(const std::vector<StationPoints>& stations,
       b.segment<3>(k) -= w.cwiseProduct(total[s]);
     }
     std::vector<std::size_t> matched(n, 0);
+    struct Pair {
+      std::size_t i;
+      std::size_t j;
+      Eigen::Matrix<double, 3, 6> a;
+      Eigen::Vector3d c;
+      Eigen::Matrix3d information;
+    };
+    std::vector<Pair> pairs;
     for (std::size_t i = 0; i < n; ++i) {
       if (points[i].points.empty()) continue;
       for (std::size_t j = i + 1; j < n; ++j) {
@@ -91,20 +100,41 @@ StationRefinement refine_stations(const std::vector<StationPoints>& stations,
         a.block<3, 3>(0, 3) = Eigen::Matrix3d::Identity();
         const Eigen::Vector3d c(match.correction.x(), match.correction.y(),
                                 match.correction.theta());
-        const Eigen::Matrix3d information = options.information_scale * match.information;
-        const Eigen::Matrix<double, 6, 6> hh = a.transpose() * information * a;
-        const Eigen::Matrix<double, 6, 1> bb = a.transpose() * information * c;
-        const auto ki = static_cast<Eigen::Index>(3 * i);
-        const auto kj = static_cast<Eigen::Index>(3 * j);
-        h.block<3, 3>(ki, ki) += hh.block<3, 3>(0, 0);
-        h.block<3, 3>(ki, kj) += hh.block<3, 3>(0, 3);
-        h.block<3, 3>(kj, ki) += hh.block<3, 3>(3, 0);
-        h.block<3, 3>(kj, kj) += hh.block<3, 3>(3, 3);
-        b.segment<3>(ki) += bb.head<3>();
-        b.segment<3>(kj) += bb.tail<3>();
+        pairs.push_back({i, j, a, c, options.information_scale * match.information});
       }
     }
-    const Eigen::VectorXd delta = h.ldlt().solve(b);
+    // With robust_pair_m set, a pair whose constraint disagrees with the solution by that much
+    // (translation) counts half (Cauchy, iteratively reweighted): a wrong match outvoted.
+    std::vector<double> weight(pairs.size(), 1.0);
+    Eigen::VectorXd delta;
+    const int solves = options.robust_pair_m > 0.0 ? 8 : 1;
+    for (int solve = 0; solve < solves; ++solve) {
+      Eigen::MatrixXd hw = h;
+      Eigen::VectorXd bw = b;
+      for (std::size_t p = 0; p < pairs.size(); ++p) {
+        const Pair& pair = pairs[p];
+        const Eigen::Matrix3d information = weight[p] * pair.information;
+        const Eigen::Matrix<double, 6, 6> hh = pair.a.transpose() * information * pair.a;
+        const Eigen::Matrix<double, 6, 1> bb = pair.a.transpose() * information * pair.c;
+        const auto ki = static_cast<Eigen::Index>(3 * pair.i);
+        const auto kj = static_cast<Eigen::Index>(3 * pair.j);
+        hw.block<3, 3>(ki, ki) += hh.block<3, 3>(0, 0);
+        hw.block<3, 3>(ki, kj) += hh.block<3, 3>(0, 3);
+        hw.block<3, 3>(kj, ki) += hh.block<3, 3>(3, 0);
+        hw.block<3, 3>(kj, kj) += hh.block<3, 3>(3, 3);
+        bw.segment<3>(ki) += bb.head<3>();
+        bw.segment<3>(kj) += bb.tail<3>();
+      }
+      delta = hw.ldlt().solve(bw);
+      for (std::size_t p = 0; p < pairs.size() && solves > 1; ++p) {
+        Eigen::Matrix<double, 6, 1> x;
+        x << delta.segment<3>(static_cast<Eigen::Index>(3 * pairs[p].i)),
+            delta.segment<3>(static_cast<Eigen::Index>(3 * pairs[p].j));
+        const Eigen::Vector3d r = pairs[p].a * x - pairs[p].c;
+        const double u = r.head<2>().norm() / options.robust_pair_m;
+        weight[p] = 1.0 / (1.0 + u * u);
+      }
+    }
     for (std::size_t s = 0; s < n; ++s)
       total[s] += delta.segment<3>(static_cast<Eigen::Index>(3 * s));
     result.matched_pairs = matched;

@@ -24,12 +24,16 @@ struct StationRefinementOptions {
   // The matcher's information counts every point as independent; real errors are correlated
   // (one surface, one range bias), so it is scaled down before it meets the GPS priors.
   double information_scale = 0.1;
+  // > 0: pair constraints are reweighted (Cauchy of their translation residual, this scale)
+  // so that a wrong match is outvoted by the consistent ones; 0: plain least squares.
+  double robust_pair_m = 0.0;
 
   template <typename Visitor>
   void visit(Visitor& v) {
     v("iterations", iterations);
     v("max_pair_distance_m", max_pair_distance_m);
     v("information_scale", information_scale);
+    v("robust_pair_m", robust_pair_m);
   }
   void validate() const;
 };
