@@ -108,7 +108,7 @@ class LayeredGrid {
  private:
   static constexpr int kTileBits = 5;
   static constexpr int kTileSize = 1 << kTileBits;
-  using Tile = std::array<LayeredCell, kTileSize * kTileSize>;
+  using Tile = std::array<LayeredCell, static_cast<std::size_t>(kTileSize) * kTileSize>;
   static std::uint64_t tile_key(int tile_x, int tile_y);
   LayeredCell& touch(const Cell& cell);
   // Rays of `scan` that run lower over a cell than an earlier pass's low object there.
