@@ -2,6 +2,7 @@
 
 #include <array>
 #include <charconv>
+#include <cstdio>
 
 namespace laserslam {
 namespace {
@@ -17,5 +18,11 @@ std::string shortest(T value) {
 
 std::string format_number(double value) { return shortest(value); }
 std::string format_number(float value) { return shortest(value); }
+
+std::string format_fixed(double value, int decimals) {
+  std::array<char, 64> buffer{};
+  std::snprintf(buffer.data(), buffer.size(), "%.*f", decimals, value);
+  return buffer.data();
+}
 
 }  // namespace laserslam

@@ -9,4 +9,7 @@ namespace laserslam {
 std::string format_number(double value);
 std::string format_number(float value);
 
+// `decimals` digits after the point (printf's %.*f), for reports and tables read by people.
+std::string format_fixed(double value, int decimals = 2);
+
 }  // namespace laserslam

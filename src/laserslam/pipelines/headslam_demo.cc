@@ -1,6 +1,5 @@
 #include "laserslam/pipelines/headslam_demo.h"
 
-#include <cstdio>
 #include <optional>
 #include <sstream>
 
@@ -8,6 +7,7 @@
 #include "laserslam/common/validate.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/image_file.h"
+#include "laserslam/io/number_format.h"
 #include "laserslam/pipelines/headslam_outputs.h"
 #include "laserslam/pipelines/headslam_presets.h"
 #include "laserslam/pipelines/time_limited_source.h"
@@ -61,12 +61,6 @@ DemoRun run(HeadSlamOptions settings, const HeadSlamDemoOptions& options, std::s
   return demo;
 }
 
-std::string fixed(double value, int decimals = 2) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.*f", decimals, value);
-  return text;
-}
-
 }  // namespace
 
 void HeadSlamDemoOptions::validate() const {
@@ -103,7 +97,7 @@ Metrics run_headslam_demo(const std::filesystem::path& directory,
   std::ostringstream md;
   md << "# laserslam demo: helmet SLAM on a simulated walk\n\n"
      << "A person wearing a helmet with a Hokuyo URG-04LX (4 m, 240°) and an IMU walks "
-     << fixed(path_length_m(ours.result.truth), 1)
+     << format_fixed(path_length_m(ours.result.truth), 1)
      << " m along the L-shaped corridor of a 40 × 17 m office floor (14 offices, doors open) "
         "past "
      << ours.markers.markers.size() << " surveyed floor markers (simulator scenario `" << kScenario
@@ -114,17 +108,19 @@ Metrics run_headslam_demo(const std::filesystem::path& directory,
      << "| settings | max marker error (m) | mean (m) | final (m) | wall time (s) |\n"
      << "|---|---|---|---|---|\n"
      << "| laserslam's defaults (`configs/headslam-laserslam.yaml`) | "
-     << fixed(ours.markers.max_error_m) << " | " << fixed(ours.markers.mean_error_m) << " | "
-     << fixed(ours.markers.final_error_m) << " | " << fixed(m.number("wall_time_s"), 1) << " |\n";
+     << format_fixed(ours.markers.max_error_m) << " | " << format_fixed(ours.markers.mean_error_m)
+     << " | " << format_fixed(ours.markers.final_error_m) << " | "
+     << format_fixed(m.number("wall_time_s"), 1) << " |\n";
   if (paper) {
     md << "| the helmet paper's settings (`configs/headslam.yaml`, "
-       << paper->options.slam.particles << " particles) | " << fixed(paper->markers.max_error_m)
-       << " | " << fixed(paper->markers.mean_error_m) << " | "
-       << fixed(paper->markers.final_error_m) << " | "
-       << fixed(paper->result.metrics.number("wall_time_s"), 1) << " |\n";
+       << paper->options.slam.particles << " particles) | "
+       << format_fixed(paper->markers.max_error_m) << " | "
+       << format_fixed(paper->markers.mean_error_m) << " | "
+       << format_fixed(paper->markers.final_error_m) << " | "
+       << format_fixed(paper->result.metrics.number("wall_time_s"), 1) << " |\n";
   }
   md << "| the helmet paper's published result (its corridor, doors open) | about "
-     << fixed(kPaperMaxErrorM, 0) << " | | | |\n\n"
+     << format_fixed(kPaperMaxErrorM, 0) << " | | | |\n\n"
      << "The map with laserslam's defaults (red: estimate, green: truth, blue: step odometry, "
         "orange: markers):\n\n![map](map.png)\n\n";
   if (paper) {

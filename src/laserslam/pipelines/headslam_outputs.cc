@@ -1,12 +1,12 @@
 #include "laserslam/pipelines/headslam_outputs.h"
 
 #include <algorithm>
-#include <cstdio>
 
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/chart.h"
 #include "laserslam/io/image_file.h"
 #include "laserslam/io/map_yaml.h"
+#include "laserslam/io/number_format.h"
 #include "laserslam/io/tum_file.h"
 
 namespace laserslam {
@@ -35,12 +35,6 @@ MapRaster raster_with_paths(const HeadSlamResult& result, const MapExportOptions
   raster.width = high.x - low.x + 1;
   raster.height = high.y - low.y + 1;
   return raster;
-}
-
-std::string number(double value, int decimals = 3) {
-  char text[40];
-  std::snprintf(text, sizeof(text), "%.*f", decimals, value);
-  return text;
 }
 
 }  // namespace
@@ -129,17 +123,18 @@ void write_headslam_outputs(const std::filesystem::path& directory, const HeadSl
     std::vector<std::string> names;
     ChartSeries errors{"error at marker", kEstimateColor, {}, {}};
     for (const MarkerErrorEntry& e : markers->markers) {
-      csv.stream() << e.id << "," << number(e.timestamp_s) << "," << number(e.surveyed_m.x()) << ","
-                   << number(e.surveyed_m.y()) << "," << number(e.estimated_m.x()) << ","
-                   << number(e.estimated_m.y()) << "," << number(e.error_m) << ","
-                   << number(e.cumulative_error_m) << "\n";
+      csv.stream() << e.id << "," << format_fixed(e.timestamp_s, 3) << ","
+                   << format_fixed(e.surveyed_m.x(), 3) << "," << format_fixed(e.surveyed_m.y(), 3)
+                   << "," << format_fixed(e.estimated_m.x(), 3) << ","
+                   << format_fixed(e.estimated_m.y(), 3) << "," << format_fixed(e.error_m, 3) << ","
+                   << format_fixed(e.cumulative_error_m, 3) << "\n";
       names.push_back(e.id);
       errors.y.push_back(e.error_m);
     }
     csv.commit();
     ChartOptions chart;
-    chart.title = "Error at each marker (max " + number(markers->max_error_m, 2) + " m, mean " +
-                  number(markers->mean_error_m, 2) + " m)";
+    chart.title = "Error at each marker (max " + format_fixed(markers->max_error_m, 2) +
+                  " m, mean " + format_fixed(markers->mean_error_m, 2) + " m)";
     chart.x_label = "marker, in the order passed";
     chart.y_label = "error (m)";
     chart.min_y_max = 0.1;
