@@ -1,7 +1,6 @@
 // The Markdown report of `laserslam experiment headslam` (declared in headslam_experiment.h).
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <map>
 #include <set>
@@ -10,6 +9,7 @@
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/chart.h"
 #include "laserslam/io/image_file.h"
+#include "laserslam/io/number_format.h"
 #include "laserslam/pipelines/headslam_experiment.h"
 
 namespace laserslam {
@@ -45,10 +45,7 @@ struct Stats {
 };
 
 std::string fixed(double value, int decimals = 2) {
-  if (!std::isfinite(value)) return "–";
-  char text[40];
-  std::snprintf(text, sizeof(text), "%.*f", decimals, value);
-  return text;
+  return std::isfinite(value) ? format_fixed(value, decimals) : "–";
 }
 
 std::string cell(const Stats& s) {
@@ -194,6 +191,15 @@ class ReportWriter {
   Metrics write(double wall_time_s);
 
  private:
+  struct ChartFile {
+    std::string name;
+    std::string caption;
+  };
+  std::map<std::string, double> scenarios_against_paper(const ExperimentTable& table,
+                                                        const std::map<std::string, double>& paper,
+                                                        const std::string& key_prefix,
+                                                        bool mean_columns, const ChartFile& file,
+                                                        const ChartOptions& options);
   void environment(const ExperimentTable& table);
   void speed(const ExperimentTable& table);
   void noise(const ExperimentTable& table);
@@ -224,6 +230,44 @@ class ReportWriter {
   std::vector<Finding> findings_;
 };
 
+// One row per scenario of `table`: the paper's published max error beside ours with the paper's
+// settings and with laserslam's defaults (and their mean errors when `mean_columns`), recorded
+// as <key_prefix><scenario>_{paper,laserslam}_max_marker_error and drawn as one bar chart.
+// Returns the paper's-settings mean of the max error per scenario, for the findings.
+std::map<std::string, double> ReportWriter::scenarios_against_paper(
+    const ExperimentTable& table, const std::map<std::string, double>& paper,
+    const std::string& key_prefix, bool mean_columns, const ChartFile& file,
+    const ChartOptions& options) {
+  std::vector<std::string> names;
+  ChartSeries published{"paper", kPaperColor, {}, {}};
+  ChartSeries ours_paper{"ours, paper's settings", kPaperSettingsColor, {}, {}};
+  ChartSeries ours{"ours, laserslam's defaults", kLaserslamColor, {}, {}};
+  std::map<std::string, double> paper_means;
+  for (const std::string& scenario : unique_scenarios(table)) {
+    const Stats p = results_.stats(table, where(scenario, "paper"), kMaxError);
+    const Stats l = results_.stats(table, where(scenario, "laserslam"), kMaxError);
+    const double published_value = paper.count(scenario) ? paper.at(scenario) : NAN;
+    md_ << "| " << scenario << " | " << fixed(published_value, 1) << " | " << cell(p) << " | ";
+    if (mean_columns) {
+      md_ << cell(results_.stats(table, where(scenario, "paper"), kMeanError)) << " | ";
+    }
+    md_ << cell(l) << " |";
+    if (mean_columns) {
+      md_ << " " << cell(results_.stats(table, where(scenario, "laserslam"), kMeanError)) << " |";
+    }
+    md_ << "\n";
+    names.push_back(scenario);
+    published.y.push_back(published_value);
+    ours_paper.y.push_back(p.mean());
+    ours.y.push_back(l.mean());
+    paper_means[scenario] = p.mean();
+    record(key_prefix + key_part(scenario) + "_paper_max_marker_error", p);
+    record(key_prefix + key_part(scenario) + "_laserslam_max_marker_error", l);
+  }
+  chart(file.name, bar_chart(names, {published, ours_paper, ours}, options), file.caption);
+  return paper_means;
+}
+
 void ReportWriter::environment(const ExperimentTable& table) {
   const std::map<std::string, double> paper = {{"corridor-open", 12.0},
                                                {"corridor-closed", 18.0},
@@ -231,32 +275,12 @@ void ReportWriter::environment(const ExperimentTable& table) {
                                                {"room", 0.7}};
   md_ << "| scenario | paper: max error (m) | paper's settings: max error (m) | mean error (m) | "
          "laserslam's defaults: max error (m) | mean error (m) |\n|---|---|---|---|---|---|\n";
-  std::vector<std::string> names;
-  ChartSeries published{"paper", kPaperColor, {}, {}};
-  ChartSeries ours_paper{"ours, paper's settings", kPaperSettingsColor, {}, {}};
-  ChartSeries ours{"ours, laserslam's defaults", kLaserslamColor, {}, {}};
-  std::map<std::string, double> mean_paper;
-  for (const std::string& scenario : unique_scenarios(table)) {
-    const Stats p = results_.stats(table, where(scenario, "paper"), kMaxError);
-    const Stats pm = results_.stats(table, where(scenario, "paper"), kMeanError);
-    const Stats l = results_.stats(table, where(scenario, "laserslam"), kMaxError);
-    const Stats lm = results_.stats(table, where(scenario, "laserslam"), kMeanError);
-    const double published_value = paper.count(scenario) ? paper.at(scenario) : NAN;
-    md_ << "| " << scenario << " | " << fixed(published_value, 1) << " | " << cell(p) << " | "
-        << cell(pm) << " | " << cell(l) << " | " << cell(lm) << " |\n";
-    names.push_back(scenario);
-    published.y.push_back(published_value);
-    ours_paper.y.push_back(p.mean());
-    ours.y.push_back(l.mean());
-    mean_paper[scenario] = p.mean();
-    record("environment_" + key_part(scenario) + "_paper_max_marker_error", p);
-    record("environment_" + key_part(scenario) + "_laserslam_max_marker_error", l);
-  }
   ChartOptions o;
   o.title = "Ideal odometry: max marker error";
   o.y_label = "max error (m)";
-  chart("environment.png", bar_chart(names, {published, ours_paper, ours}, o),
-        "max marker error per environment");
+  const std::map<std::string, double> mean_paper =
+      scenarios_against_paper(table, paper, "environment_", true,
+                              {"environment.png", "max marker error per environment"}, o);
   const auto value = [&](const std::string& s) {
     return mean_paper.count(s) ? mean_paper.at(s) : NAN;
   };
@@ -412,30 +436,12 @@ void ReportWriter::rooms(const ExperimentTable& table) {
   const std::map<std::string, double> paper = {{"office-loop-6", 10.0}, {"office-loop-8", 6.0}};
   md_ << "| scenario | paper: max error (m) | paper's settings: max error (m) | laserslam's "
          "defaults: max error (m) |\n|---|---|---|---|\n";
-  std::vector<std::string> names;
-  ChartSeries published{"paper", kPaperColor, {}, {}};
-  ChartSeries ours_paper{"ours, paper's settings", kPaperSettingsColor, {}, {}};
-  ChartSeries ours{"ours, laserslam's defaults", kLaserslamColor, {}, {}};
-  std::map<std::string, double> means;
-  for (const std::string& scenario : unique_scenarios(table)) {
-    const Stats p = results_.stats(table, where(scenario, "paper"), kMaxError);
-    const Stats l = results_.stats(table, where(scenario, "laserslam"), kMaxError);
-    const double published_value = paper.count(scenario) ? paper.at(scenario) : NAN;
-    md_ << "| " << scenario << " | " << fixed(published_value, 1) << " | " << cell(p) << " | "
-        << cell(l) << " |\n";
-    names.push_back(scenario);
-    published.y.push_back(published_value);
-    ours_paper.y.push_back(p.mean());
-    ours.y.push_back(l.mean());
-    means[scenario] = p.mean();
-    record("rooms_" + key_part(scenario) + "_paper_max_marker_error", p);
-    record("rooms_" + key_part(scenario) + "_laserslam_max_marker_error", l);
-  }
   ChartOptions o;
   o.title = "Rooms explored: max marker error";
   o.y_label = "max error (m)";
-  chart("rooms.png", bar_chart(names, {published, ours_paper, ours}, o),
-        "max marker error against the rooms explored");
+  std::map<std::string, double> means =
+      scenarios_against_paper(table, paper, "rooms_", false,
+                              {"rooms.png", "max marker error against the rooms explored"}, o);
   if (means.count("office-loop-6") && means.count("office-loop-8")) {
     findings_.push_back(
         {"More rooms explored, lower error (8 rooms better than 6, paper's settings)",
