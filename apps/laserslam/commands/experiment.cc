@@ -26,6 +26,11 @@ void add_headslam_experiment(CLI::App& experiment) {
   command->add_flag("--quick", arguments->options.quick,
                     "Smoke test: one seed and fewer variants (a few minutes)");
   command->add_option("--seeds", arguments->options.seeds, "Seeds per configuration (default 5)");
+  command
+      ->add_option("--tables", arguments->options.tables,
+                   "Only these tables, comma-separated: environment, speed, noise, rooms, loop, "
+                   "targets (default: all)")
+      ->delimiter(',');
   command->add_option("--threads", arguments->options.threads,
                       "Runs in parallel, 0 = all cores (never changes a result)");
   command->add_flag("--quiet", arguments->quiet, "No progress output");

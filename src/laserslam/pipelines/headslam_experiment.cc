@@ -61,6 +61,19 @@ void HeadSlamExperimentOptions::validate() const {
   require(threads <= 1024, "threads", "must be at most 1024");
   require(particles <= 10000, "particles", "must be at most 10000");
   require_non_negative(max_duration_s, "max_duration_s");
+  const auto& known = headslam_experiment_tables();
+  for (const std::string& name : tables) {
+    if (std::find(known.begin(), known.end(), name) != known.end()) continue;
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    throw ConfigError("tables", "unknown table '" + name + "' (known: " + list + ")");
+  }
+}
+
+const std::vector<std::string>& headslam_experiment_tables() {
+  static const std::vector<std::string> names = {"environment", "speed", "noise",
+                                                 "rooms",       "loop",  "targets"};
+  return names;
 }
 
 std::string OdometryVariant::label() const {
@@ -129,6 +142,12 @@ std::vector<ExperimentTable> headslam_experiment_plan(const HeadSlamExperimentOp
   add_runs(targets, target_scenarios, {"laserslam"}, {settings_odometry()},
            quick ? 1 : std::max<std::size_t>(seeds, 5));
   plan.push_back(targets);
+  if (!options.tables.empty()) {
+    std::erase_if(plan, [&](const ExperimentTable& table) {
+      return std::find(options.tables.begin(), options.tables.end(), table.name) ==
+             options.tables.end();
+    });
+  }
   return plan;
 }
 

@@ -21,6 +21,9 @@ struct HeadSlamExperimentOptions {
   std::size_t threads = 0;      // runs in parallel; 0: all cores (never changes a result)
   std::size_t particles = 0;    // > 0 replaces both settings' particle counts (for tests)
   double max_duration_s = 0.0;  // > 0 cuts every walk after this long (for tests)
+  // Only these tables of the plan (headslam_experiment_tables()); empty: all. Lets the plan be
+  // run in pieces, e.g. the targets at 5 seeds and the rest at 3.
+  std::vector<std::string> tables;
 
   void validate() const;
 };
@@ -59,6 +62,9 @@ struct ExperimentTable {
   std::string title;
   std::vector<ExperimentRun> runs;
 };
+
+// The names of the report's tables, in report order.
+const std::vector<std::string>& headslam_experiment_tables();
 
 // The tables of the report and the runs each needs (the same run may serve several tables).
 std::vector<ExperimentTable> headslam_experiment_plan(const HeadSlamExperimentOptions& options);

@@ -1,0 +1,120 @@
+// The helmet experiment plan: one table per experiment of the paper with the paper's variants,
+// both settings, several seeds (the targets at least 5), a subset of tables on request; and a
+// tiny run of it through to the report.
+#include "laserslam/pipelines/headslam_experiment.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "laserslam/common/error.h"
+#include "support/test_support.h"
+
+namespace laserslam {
+namespace {
+
+const ExperimentTable& table_named(const std::vector<ExperimentTable>& plan,
+                                   const std::string& name) {
+  const auto it = std::find_if(plan.begin(), plan.end(),
+                               [&](const ExperimentTable& t) { return t.name == name; });
+  if (it == plan.end()) throw std::runtime_error("no table " + name);
+  return *it;
+}
+
+std::set<std::string> labels(const ExperimentTable& table, const std::string& settings) {
+  std::set<std::string> out;
+  for (const auto& run : table.runs) {
+    if (run.settings == settings) out.insert(run.odometry.label());
+  }
+  return out;
+}
+
+std::set<std::uint64_t> seeds_of(const ExperimentTable& table) {
+  std::set<std::uint64_t> out;
+  for (const auto& run : table.runs) out.insert(run.seed);
+  return out;
+}
+
+TEST(HeadSlamExperimentPlan, HasOneTablePerExperimentOfThePaper) {
+  HeadSlamExperimentOptions options;
+  options.seeds = 3;
+  const auto plan = headslam_experiment_plan(options);
+  std::vector<std::string> names;
+  for (const auto& table : plan) names.push_back(table.name);
+  EXPECT_EQ(names, headslam_experiment_tables());
+
+  const auto& speed = table_named(plan, "speed");
+  EXPECT_EQ(labels(speed, "paper"),
+            (std::set<std::string>{"0.50 m/s", "1.00 m/s", "1.35 m/s", "1.60 m/s", "2.00 m/s"}));
+  EXPECT_TRUE(labels(speed, "laserslam").count("settings"));
+  EXPECT_TRUE(labels(table_named(plan, "noise"), "paper").count("ideal <5,5,0>"));
+  std::set<std::string> loops;
+  for (const auto& run : table_named(plan, "rooms").runs) loops.insert(run.scenario);
+  EXPECT_EQ(loops, (std::set<std::string>{"office-loop-6", "office-loop-7", "office-loop-8"}));
+  EXPECT_EQ(seeds_of(speed), (std::set<std::uint64_t>{1, 2, 3}));
+}
+
+TEST(HeadSlamExperimentPlan, TargetsTakeAtLeastFiveSeedsWithLaserslamsDefaults) {
+  HeadSlamExperimentOptions options;
+  options.seeds = 2;
+  const auto& targets = table_named(headslam_experiment_plan(options), "targets");
+  EXPECT_EQ(seeds_of(targets).size(), 5U);
+  for (const auto& run : targets.runs) EXPECT_EQ(run.settings, "laserslam");
+}
+
+TEST(HeadSlamExperimentPlan, ChosenTablesOnly) {
+  HeadSlamExperimentOptions options;
+  options.tables = {"targets", "environment"};
+  const auto plan = headslam_experiment_plan(options);
+  ASSERT_EQ(plan.size(), 2U);
+  EXPECT_EQ(plan[0].name, "environment");  // report order, not the order asked
+  EXPECT_EQ(plan[1].name, "targets");
+}
+
+TEST(HeadSlamExperimentPlan, UnknownTableNamesTheKnownOnes) {
+  HeadSlamExperimentOptions options;
+  options.tables = {"speeds"};
+  try {
+    headslam_experiment_plan(options);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("unknown table 'speeds' (known: environment"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
+TEST(HeadSlamExperiment, RunsThroughToTheReport) {
+  HeadSlamExperimentOptions options;
+  options.quick = true;
+  options.tables = {"environment"};
+  options.particles = 3;
+  options.max_duration_s = 6.0;
+  options.threads = 2;
+  const auto plan = headslam_experiment_plan(options);
+  const auto results = run_headslam_experiments(plan, options);
+  ASSERT_EQ(results.size(), 8U);  // 4 walks × 2 settings × 1 seed
+  for (const auto& r : results) {
+    EXPECT_TRUE(r.ok) << r.run.key() << ": " << r.error;
+    EXPECT_GE(r.metrics.number("markers"), 1.0) << r.run.key();
+    // Six seconds of walk with ideal odometry: laserslam's estimate is still near the truth (the
+    // paper's settings may already slide along the corridor, as in the paper).
+    if (r.run.settings == "laserslam") {
+      EXPECT_LT(r.metrics.number("max_marker_error_m"), 0.5) << r.run.key();
+    }
+  }
+  const testing::TemporaryDirectory dir;
+  const Metrics metrics = write_headslam_report(dir.path(), plan, results, options, 1.0);
+  EXPECT_EQ(metrics.number("failed_runs"), 0.0);
+  EXPECT_EQ(metrics.number("runs"), 8.0);
+  EXPECT_TRUE(metrics.contains("environment_room_laserslam_max_marker_error_mean_m"));
+  EXPECT_FALSE(metrics.contains("targets_met"));  // not asked for
+  EXPECT_NE(
+      testing::read_text_file(dir.path() / "report.md").find("Ideal odometry: the environment"),
+      std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "runs.csv"));
+}
+
+}  // namespace
+}  // namespace laserslam
