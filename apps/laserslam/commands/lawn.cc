@@ -82,7 +82,7 @@ void add_lawn_command(CLI::App& app) {
     } else if (origin.empty()) {
       frame = "enu_first_fix";
       std::fprintf(stderr,
-                   "lawn: no datum configured (job.poses.origin_lat_lon_alt) and no "
+                   "laserslam: warning: no datum configured (job.poses.origin_lat_lon_alt) and no "
                    "scenario.yaml in the input: the map frame is east-north-up at the first GPS "
                    "fix\n");
     }
