@@ -1,5 +1,6 @@
 #include "laserslam/pipelines/lawn_experiment.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,7 +12,9 @@
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/image_file.h"
 #include "laserslam/perception/lawn_map_output.h"
+#include "laserslam/pipelines/lawn_truth.h"
 #include "laserslam/sim/scenarios.h"
+#include "laserslam/sim/simulation.h"
 
 namespace laserslam {
 namespace {
@@ -63,10 +66,44 @@ LawnJobOptions job_for(const ScenarioOptions& o, LawnJobOptions job) {
   return job;
 }
 
-LawnInput simulate(const ScenarioOptions& o) {
+// The logs of one simulated run and where the mower truly stood at each scan.
+struct Simulated {
+  LawnInput input;
+  std::vector<Eigen::Vector2d> true_positions;  // per scan of the input
+};
+
+Simulated simulate(const ScenarioOptions& o) {
   ScenarioRun run = make_scenario(o);
-  return collect_lawn_input(*run.simulation);
+  Simulated out{collect_lawn_input(*run.simulation), {}};
+  const std::vector<ScanTruth>& truth = run.simulation->scan_truth();
+  std::size_t k = 0;
+  for (const LawnScan& scan : out.input.scans) {
+    while (k + 1 < truth.size() && truth[k].timestamp_s < scan.scan.timestamp_s - 1e-9) ++k;
+    out.true_positions.push_back(truth[k].base_pose.translation().head<2>());
+  }
+  return out;
 }
+
+StationPoseError station_errors(const LawnJobResult& result, const Simulated& simulated) {
+  std::vector<Eigen::Vector2d> estimated;
+  std::vector<Eigen::Vector2d> truth;
+  for (const LawnStation& station : result.stations) {
+    estimated.push_back(station.map_from_body.translation().head<2>());
+    truth.push_back(simulated.true_positions[station.first_scan]);
+  }
+  return station_pose_error(estimated, truth);
+}
+
+// Station errors over the seeds of one setting: mean of the per-run rms, worst station.
+struct StationStats {
+  double rms_mean_mm = 0.0;
+  double worst_mm = 0.0;
+  int runs = 0;
+  void add(const StationPoseError& e) {
+    rms_mean_mm += (1000.0 * e.rms_m - rms_mean_mm) / ++runs;
+    worst_mm = std::max(worst_mm, 1000.0 * e.worst_m);
+  }
+};
 
 Measured measure(const LawnJobResult& result, LawnLayer layer, const Truth& truth) {
   Measured measured;
@@ -189,8 +226,9 @@ namespace {
 // Experiments 1 and 2 for one placement: rows of statistics per GPS noise level.
 struct Row {
   double gps;
-  DimensionStats table[2];  // level 2D mapping, without / with refinement
-  DimensionStats bed[2];    // with 3D perception
+  DimensionStats table[2];   // level 2D mapping, without / with refinement
+  DimensionStats bed[2];     // with 3D perception
+  StationStats stations[2];  // of the level job
 };
 
 struct PlacementRun {
@@ -210,10 +248,12 @@ PlacementRun run_placement(const LawnExperimentOptions& options, const Placement
   for (const double gps : options.gps_noise_m) {
     std::vector<Measured> tables[2];
     std::vector<Measured> beds[2];
+    StationStats stations[2];
     for (int k = 0; k < options.seeds; ++k) {
       const std::uint64_t seed = options.first_seed + static_cast<std::uint64_t>(k);
       const ScenarioOptions scenario = lawn_scenario(seed, gps, options.range_noise_m);
-      const LawnInput input = simulate(scenario);
+      const Simulated simulated = simulate(scenario);
+      const LawnInput& input = simulated.input;
       for (const int refine : {0, 1}) {
         if (refine == 1 && !options.refinement_runs) continue;
         LawnJobOptions job = job_for(scenario, options.job);
@@ -221,6 +261,7 @@ PlacementRun run_placement(const LawnExperimentOptions& options, const Placement
         job.use_tilted_scans = false;
         const LawnJobResult level = run_lawn_job(input, job);
         tables[refine].push_back(measure(level, LawnLayer::kObstacle, table));
+        stations[refine].add(station_errors(level, simulated));
         if (refine == 0) {
           ++out.level_only_runs;
           out.bed_seen_level_only += anything_at(level, bed) ? 1 : 0;
@@ -246,7 +287,8 @@ PlacementRun run_placement(const LawnExperimentOptions& options, const Placement
     }
     out.rows.push_back({gps,
                         {statistics(tables[0], table), statistics(tables[1], table)},
-                        {statistics(beds[0], bed), statistics(beds[1], bed)}});
+                        {statistics(beds[0], bed), statistics(beds[1], bed)},
+                        {stations[0], stations[1]}});
   }
   return out;
 }
@@ -257,9 +299,13 @@ void report_placement(std::ostringstream& report, Metrics& metrics, const Placem
     const std::string key = key_for(row.gps);
     add_stats(metrics, key + "_table", row.table[0]);
     add_stats(metrics, key + "_bed", row.bed[0]);
+    metrics.set(key + "_station_error_rms_mm", row.stations[0].rms_mean_mm);
+    metrics.set(key + "_station_error_worst_mm", row.stations[0].worst_mm);
     if (options.refinement_runs) {
       add_stats(metrics, key + "_table_refined", row.table[1]);
       add_stats(metrics, key + "_bed_refined", row.bed[1]);
+      metrics.set(key + "_refined_station_error_rms_mm", row.stations[1].rms_mean_mm);
+      metrics.set(key + "_refined_station_error_worst_mm", row.stations[1].worst_mm);
     }
   }
   metrics.set("bed_seen_level_only_runs", run.bed_seen_level_only);
@@ -301,6 +347,18 @@ void report_placement(std::ostringstream& report, Metrics& metrics, const Placem
     report << stats_row(mm(100.0 * row.gps, 0) + " cm", row.bed[0]);
     if (options.refinement_runs) {
       report << stats_row(mm(100.0 * row.gps, 0) + " cm, refined", row.bed[1]);
+    }
+  }
+  report << "\n### Station poses against the truth\n\n"
+         << "Each station's position error once the common offset of all stations is taken out "
+         << "(a shift of the whole map changes no size): mean over the seeds of the rms over "
+         << "stations, and the worst station of any seed.\n\n"
+         << "| GPS noise | rms (mm) | worst (mm) |\n|---|---|---|\n";
+  for (const auto& row : run.rows) {
+    for (int refine = 0; refine < (options.refinement_runs ? 2 : 1); ++refine) {
+      report << "| " << mm(100.0 * row.gps, 0) << " cm" << (refine == 1 ? ", refined" : "") << " | "
+             << mm(row.stations[refine].rms_mean_mm) << " | " << mm(row.stations[refine].worst_mm)
+             << " |\n";
     }
   }
   report << "\n";
@@ -346,14 +404,14 @@ LawnExperimentResult run_lawn_experiment(const LawnExperimentOptions& options,
     // Part 3: the same garden mapped again 5 minutes later with the bed moved.
     const double gps = options.gps_noise_m.front();
     const ScenarioOptions first = lawn_scenario(options.first_seed, gps, options.range_noise_m);
-    LawnInput input = simulate(first);
+    LawnInput input = simulate(first).input;
     ScenarioOptions second = first;
     second.seed = options.first_seed + 1000;
     second.lawn.flower_bed_x_m = options.moved_bed_x_m;
     second.lawn.flower_bed_y_m = options.moved_bed_y_m;
     second.lawn.flower_bed_yaw_deg = options.moved_bed_yaw_deg;
     second.start_time_s = input.scans.back().scan.timestamp_s + 300.0;
-    const LawnInput later = simulate(second);
+    const LawnInput later = simulate(second).input;
     input.scans.insert(input.scans.end(), later.scans.begin(), later.scans.end());
     input.fixes.insert(input.fixes.end(), later.fixes.begin(), later.fixes.end());
     input.imu.insert(input.imu.end(), later.imu.begin(), later.imu.end());

@@ -1,5 +1,9 @@
 #include "laserslam/pipelines/lawn_truth.h"
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
 #include "laserslam/common/error.h"
 #include "laserslam/io/yaml_file.h"
 
@@ -86,6 +90,26 @@ void add_truth_metrics(Metrics& metrics, const std::vector<LawnObject>& objects,
     metrics.set(key + "_width_error_mm", 1000.0 * (r.width_m - t.width_m));
     metrics.set(key + "_center_error_mm", 1000.0 * best_distance);
   }
+}
+
+StationPoseError station_pose_error(const std::vector<Eigen::Vector2d>& estimated,
+                                    const std::vector<Eigen::Vector2d>& truth) {
+  if (estimated.size() != truth.size()) {
+    throw std::invalid_argument("station_pose_error: " + std::to_string(estimated.size()) +
+                                " estimates for " + std::to_string(truth.size()) + " stations");
+  }
+  StationPoseError error;
+  if (estimated.empty()) return error;
+  for (std::size_t i = 0; i < truth.size(); ++i) error.common_offset_m += estimated[i] - truth[i];
+  error.common_offset_m /= static_cast<double>(truth.size());
+  double squares = 0.0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const double e = (estimated[i] - truth[i] - error.common_offset_m).norm();
+    squares += e * e;
+    error.worst_m = std::max(error.worst_m, e);
+  }
+  error.rms_m = std::sqrt(squares / static_cast<double>(truth.size()));
+  return error;
 }
 
 }  // namespace laserslam

@@ -42,4 +42,17 @@ std::optional<LawnScenarioInfo> read_lawn_scenario(const std::filesystem::path& 
 void add_truth_metrics(Metrics& metrics, const std::vector<LawnObject>& objects,
                        const std::vector<LawnTruthObject>& truth, double match_radius_m = 0.6);
 
+// How far the station positions are from the true ones once their common offset is taken out:
+// a shift of every station moves the whole map but changes no object's size, so what the
+// dimensions feel is the spread about that offset.
+struct StationPoseError {
+  Eigen::Vector2d common_offset_m = Eigen::Vector2d::Zero();  // mean of estimate - truth
+  double rms_m = 0.0;    // of the errors about the common offset
+  double worst_m = 0.0;  // largest of them
+};
+
+// `estimated` and `truth` are the stations' positions on the plane, in the same order and frame.
+StationPoseError station_pose_error(const std::vector<Eigen::Vector2d>& estimated,
+                                    const std::vector<Eigen::Vector2d>& truth);
+
 }  // namespace laserslam
