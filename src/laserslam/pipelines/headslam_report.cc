@@ -171,7 +171,9 @@ std::string settings_label(const std::string& settings) {
 
 std::string odometry_label(const std::string& settings, const std::string& variant) {
   if (variant != "settings") return variant;
-  return settings == "paper" ? "fixed speed 1.35 m/s" : "step length (Weinberg)";
+  if (settings == "paper") return "fixed speed 1.35 m/s";
+  if (settings == "laserslam") return "step length (Weinberg)";
+  return "each setting's step odometry (paper: 1.35 m/s; laserslam: Weinberg)";
 }
 
 struct Finding {
@@ -352,7 +354,7 @@ void ReportWriter::speed(const ExperimentTable& table) {
   }
   ChartOptions o;
   o.title = "Fixed walking speed: max marker error";
-  o.x_label = "assumed walking speed (m/s); the walker walks 1.2 m/s +- 10 %";
+  o.x_label = "assumed walking speed (m/s), the walker walks 1.2 m/s +- 10 %";
   o.y_label = "max error (m)";
   chart("speed.png", line_chart(series, o), "max marker error against the assumed speed");
   const auto best = [&](const std::string& scenario) {
@@ -394,7 +396,7 @@ void ReportWriter::noise(const ExperimentTable& table) {
     for (const std::string& variant : unique_variants(table, scenario, "paper")) {
       const Stats sp = results_.stats(table, where(scenario, "paper", variant), kMaxError);
       const Stats sl = results_.stats(table, where(scenario, "laserslam", variant), kMaxError);
-      md_ << "| " << scenario << " | " << odometry_label("paper", variant) << " | " << cell(sp)
+      md_ << "| " << scenario << " | " << odometry_label("both", variant) << " | " << cell(sp)
           << " | " << cell(sl) << " |\n";
       names.push_back(scenario == "corridor-head-motion" ? "head motion " + variant : variant);
       p.y.push_back(sp.mean());
@@ -422,13 +424,24 @@ void ReportWriter::noise(const ExperimentTable& table) {
     }
   }
   if (!noise_means.empty() && std::isfinite(head_motion)) {
+    double worst_noise = 0.0;
+    for (const auto& entry : noise_means) worst_noise = std::max(worst_noise, entry.second);
+    // The reason depends on which side of the noise sets the head-motion walk fell.
+    const std::string why =
+        head_motion > worst_noise
+            ? "here head motion costs more than every noise set (" + fixed(head_motion) +
+                  " m against at most " + fixed(worst_noise) +
+                  " m), so none stands for it; the simulated head turns ±30° in yaw and tilts "
+                  "±20° / ±15° at 0.4 Hz, and only about 1 % of the beams then meet floor or "
+                  "ceiling, so the cost is in following the turns, not in lost beams (the exact "
+                  "cause was not isolated)"
+            : "in our simulation head motion reaches the SLAM only through the tilted scans, "
+              "which the attitude projection straightens out; the paper's head motion also "
+              "disturbed its odometry";
     findings_.push_back(
         {"The head-motion walk (ideal odometry) errs like ideal odometry with noise <5, 5, 0>",
          nearest == "ideal <5,5,0>",
-         "head motion " + fixed(head_motion) + " m; nearest noise set: " + nearest,
-         "in our simulation head motion reaches the SLAM only through the tilted scans, which "
-         "the attitude projection straightens out (floor and ceiling hits dropped); the paper's "
-         "head motion also disturbed its odometry"});
+         "head motion " + fixed(head_motion) + " m; nearest noise set: " + nearest, why});
   }
 }
 
