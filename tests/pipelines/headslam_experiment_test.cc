@@ -58,7 +58,8 @@ TEST(HeadSlamExperimentPlan, HasOneTablePerExperimentOfThePaper) {
 TEST(HeadSlamExperimentPlan, TargetsTakeAtLeastFiveSeedsWithLaserslamsDefaults) {
   HeadSlamExperimentOptions options;
   options.seeds = 2;
-  const auto& targets = table_named(headslam_experiment_plan(options), "targets");
+  const auto plan = headslam_experiment_plan(options);
+  const auto& targets = table_named(plan, "targets");
   EXPECT_EQ(seeds_of(targets).size(), 5U);
   for (const auto& run : targets.runs) EXPECT_EQ(run.settings, "laserslam");
 }
