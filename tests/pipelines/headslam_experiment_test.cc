@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <set>
+#include <sstream>
+#include <string>
 
 #include "laserslam/common/error.h"
 #include "support/test_support.h"
@@ -115,6 +117,47 @@ TEST(HeadSlamExperiment, RunsThroughToTheReport) {
       testing::read_text_file(dir.path() / "report.md").find("Ideal odometry: the environment"),
       std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "runs.csv"));
+}
+
+// Fields of one CSV line, quotes (RFC 4180) kept around a field that has them.
+std::size_t csv_field_count(const std::string& line) {
+  std::size_t fields = 1;
+  bool quoted = false;
+  for (const char c : line) {
+    if (c == '"') quoted = !quoted;
+    if (c == ',' && !quoted) ++fields;
+  }
+  return fields;
+}
+
+TEST(HeadSlamExperiment, RunsCsvQuotesTheOdometryLabelsThatHoldCommas) {
+  HeadSlamExperimentOptions options;
+  options.quick = true;
+  options.tables = {"noise"};
+  const auto plan = headslam_experiment_plan(options);
+  std::vector<ExperimentRunResult> results;
+  for (const auto& run : plan.front().runs) {
+    ExperimentRunResult r;
+    r.run = run;
+    r.ok = true;
+    r.metrics.set("max_marker_error_m", 1.0);
+    results.push_back(r);
+  }
+  const testing::TemporaryDirectory dir;
+  write_headslam_report(dir.path(), plan, results, options, 1.0);
+  std::istringstream csv(testing::read_text_file(dir.path() / "runs.csv"));
+  std::string line;
+  std::getline(csv, line);
+  const std::size_t columns = csv_field_count(line);
+  std::size_t rows = 0;
+  bool noise_label_seen = false;
+  while (std::getline(csv, line)) {
+    ++rows;
+    EXPECT_EQ(csv_field_count(line), columns) << line;
+    noise_label_seen = noise_label_seen || line.find(",\"ideal <5,5,0>\",") != std::string::npos;
+  }
+  EXPECT_EQ(rows, results.size());
+  EXPECT_TRUE(noise_label_seen);
 }
 
 }  // namespace

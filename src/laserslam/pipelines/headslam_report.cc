@@ -56,6 +56,18 @@ void write_map_gallery(const std::vector<ExperimentTable>& plan, ReportPage& pag
   }
 }
 
+// A CSV field, quoted when it holds a comma or a quote (RFC 4180): the noise sets' odometry
+// labels ("ideal <5,5,0>") hold commas.
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) {
+    if (c == '"') quoted += '"';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
 void write_runs_csv(const std::filesystem::path& directory,
                     const std::vector<ExperimentRunResult>& results) {
   AtomicFile csv(directory / "runs.csv");
@@ -65,9 +77,9 @@ void write_runs_csv(const std::filesystem::path& directory,
   for (const ExperimentRunResult& r : results) {
     std::string error = r.error;
     std::replace(error.begin(), error.end(), ',', ';');
-    csv.stream() << r.run.scenario << "," << r.run.settings << "," << r.run.odometry.label() << ","
-                 << r.run.seed << "," << (r.ok ? 1 : 0) << ","
-                 << fixed(metric(r, "max_marker_error_m"), 4) << ","
+    csv.stream() << r.run.scenario << "," << r.run.settings << ","
+                 << csv_field(r.run.odometry.label()) << "," << r.run.seed << "," << (r.ok ? 1 : 0)
+                 << "," << fixed(metric(r, "max_marker_error_m"), 4) << ","
                  << fixed(metric(r, "mean_marker_error_m"), 4) << ","
                  << fixed(metric(r, "final_marker_error_m"), 4) << ","
                  << fixed(metric(r, "cumulative_marker_error_m"), 4) << ","
