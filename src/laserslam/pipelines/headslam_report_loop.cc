@@ -85,6 +85,7 @@ void loop_table(const ExperimentTable& table, ReportPage& page) {
     o.y_label = "error (m)";
     page.chart("loop.png", line_chart(series, o), "error at each marker pass, out and back");
   }
+  if (paper_runs == 0) return;  // nothing to judge the finding by
   page.findings.push_back(
       {"Loop closure fails with the paper's settings (final marker error above 0.5 m)",
        paper_closed < paper_runs,

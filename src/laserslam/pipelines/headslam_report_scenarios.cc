@@ -84,6 +84,10 @@ void environment_table(const ExperimentTable& table, ReportPage& page) {
   const double closed = value("corridor-closed");
   const double obstacles = value("corridor-obstacles");
   const double room = value("room");
+  if (!std::isfinite(open) || !std::isfinite(closed) || !std::isfinite(obstacles) ||
+      !std::isfinite(room)) {
+    return;  // a walk missing: the findings have nothing to be judged by
+  }
   page.findings.push_back(
       {"Closed doors are worse than open doors (ideal odometry, paper's settings)", closed > open,
        "corridor-closed " + fixed(closed) + " m against corridor-open " + fixed(open) + " m",
