@@ -78,6 +78,39 @@ TEST(RectangleFit, InteriorPointsAwayFromTheSidesDoNotBias) {
   EXPECT_NEAR(fit.rectangle.width_m, 1.0, 0.003);
 }
 
+TEST(RectangleFit, AFewStrayPointsBeyondAFaceDoNotPlaceIt) {
+  // A misregistered scan's few points 12 cm beyond one end of a table and 20 cm beyond one long
+  // side of a bed: starting at the hull's rectangle, those sides would gate away their own faces
+  // (the faces lie farther from them than the 10 cm gate) and be fitted to the strays.
+  struct Case {
+    OrientedRectangle truth;
+    Eigen::Vector2d stray_offset;  // in the rectangle's (length, width) axes
+    int strays;
+  };
+  const std::vector<Case> cases = {
+      {make_oriented_rectangle({6.0, 7.0}, 1.05, 0.35, deg_to_rad(90)), {0.525 + 0.12, 0.0}, 1},
+      {make_oriented_rectangle({11.0, 5.0}, 2.28, 1.03, deg_to_rad(45)), {0.0, 0.515 + 0.2}, 9}};
+  for (const Case& c : cases) {
+    std::vector<Eigen::Vector2d> points = outline_points(c.truth, 0.005, 90, 4);
+    for (int k = 0; k < c.strays; ++k) {
+      const double t = 0.02 * (k - c.strays / 2);
+      points.push_back(c.truth.center_m + (c.stray_offset.x() + t) * c.truth.length_axis() +
+                       (c.stray_offset.y() + t) * c.truth.width_axis());
+    }
+    const RectangleFit fit = fit_from_points(points);
+    EXPECT_NEAR(fit.rectangle.length_m, c.truth.length_m, 0.01) << c.truth.length_m;
+    EXPECT_NEAR(fit.rectangle.width_m, c.truth.width_m, 0.01) << c.truth.length_m;
+    RectangleFitOptions plain;
+    plain.robust_start = false;
+    const RectangleFit naive =
+        fit_rectangle(points, min_area_rectangle(convex_hull(points)), plain);
+    EXPECT_GT(std::max(std::abs(naive.rectangle.length_m - c.truth.length_m),
+                       std::abs(naive.rectangle.width_m - c.truth.width_m)),
+              0.05)
+        << "the case no longer shows the failure it guards against";
+  }
+}
+
 TEST(RectangleFit, ReportsASideWithoutPointsAsNotFitted) {
   const OrientedRectangle truth = make_oriented_rectangle({0.0, 0.0}, 2.0, 1.0, 0.2);
   // Side 1 (at +width/2) carries no points: the width is only bounded by the other points.

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 namespace laserslam {
@@ -21,6 +22,33 @@ std::array<SideLine, 4> side_lines(const Eigen::Vector2d& center, const Eigen::V
           SideLine{-u, -u.dot(center) + half_a}, SideLine{-v, -v.dot(center) + half_b}};
 }
 
+// Where a face lies along `axis` (the side at the largest projections, or the smallest when
+// `sign` < 0): among the projections within `band` of the extreme, the centre of the window of
+// ±`window` that holds the most of them (outermost on ties). A few stray points beyond the face
+// (a misregistered scan's) then do not place it; the face's own points outnumber them.
+double densest_face(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& axis,
+                    double sign, double band, double window) {
+  std::vector<double> values;
+  values.reserve(points.size());
+  for (const auto& p : points) values.push_back(sign * axis.dot(p));
+  std::sort(values.begin(), values.end(), std::greater<>());
+  const double inner = values.front() - band;
+  std::size_t best_count = 0;
+  double best_sum = values.front();
+  std::size_t low = 0;   // first value within window above the candidate
+  std::size_t high = 0;  // one past the last value within window below it
+  double sum = 0.0;      // of values[low, high)
+  for (std::size_t i = 0; i < values.size() && values[i] >= inner; ++i) {
+    while (high < values.size() && values[high] >= values[i] - window) sum += values[high++];
+    while (values[low] > values[i] + window) sum -= values[low++];
+    if (high - low > best_count) {
+      best_count = high - low;
+      best_sum = sum;
+    }
+  }
+  return sign * best_sum / static_cast<double>(std::max<std::size_t>(best_count, 1));
+}
+
 }  // namespace
 
 RectangleFit fit_rectangle(const std::vector<Eigen::Vector2d>& points,
@@ -33,6 +61,23 @@ RectangleFit fit_rectangle(const std::vector<Eigen::Vector2d>& points,
   double half_a = 0.5 * initial.length_m;
   double half_b = 0.5 * initial.width_m;
   double gate = options.initial_gate_m;
+  if (options.robust_start) {
+    // Start each side at its face's densest window, not at the outermost point: a side placed
+    // at a stray point would gate away its own face's points (they lie farther from it than the
+    // gate).
+    const Eigen::Vector2d v(-u.y(), u.x());
+    const double band_a = options.start_band_fraction * initial.length_m;
+    const double band_b = options.start_band_fraction * initial.width_m;
+    const double a_high = densest_face(points, u, 1.0, band_a, gate);
+    const double a_low = densest_face(points, u, -1.0, band_a, gate);
+    const double b_high = densest_face(points, v, 1.0, band_b, gate);
+    const double b_low = densest_face(points, v, -1.0, band_b, gate);
+    if (a_high > a_low && b_high > b_low) {
+      center = 0.5 * (a_high + a_low) * u + 0.5 * (b_high + b_low) * v;
+      half_a = 0.5 * (a_high - a_low);
+      half_b = 0.5 * (b_high - b_low);
+    }
+  }
   std::vector<int> side_of(points.size(), -1);
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
     const auto lines = side_lines(center, u, half_a, half_b);

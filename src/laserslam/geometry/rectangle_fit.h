@@ -18,6 +18,12 @@ struct RectangleFitOptions {
   int iterations = 6;
   // A side needs this many points to be fitted; otherwise it is placed at the outermost point.
   std::size_t min_side_points = 3;
+  // The starting rectangle's sides are moved past stray points: each starts at the window of
+  // ±initial_gate_m holding the most points within start_band_fraction of the rectangle's
+  // extent from its outermost point (a misregistered scan's few points beyond a face must not
+  // place that face).
+  bool robust_start = true;
+  double start_band_fraction = 0.25;
 };
 
 // Which sides of the fitted rectangle carried points. Sides: 0 at +length/2, 1 at +width/2,

@@ -200,6 +200,7 @@ void ObjectExtractionOptions::validate() const {
   require_positive(fit.initial_gate_m, "fit_initial_gate_m");
   require_positive(fit.min_gate_m, "fit_min_gate_m");
   require_positive(fit.min_side_points, "fit_min_side_points");
+  require_in_range(fit.start_band_fraction, 0.0, 0.5, "fit_start_band_fraction");
 }
 
 std::vector<LawnObject> extract_objects(const LayeredGrid& grid,

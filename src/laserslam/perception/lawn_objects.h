@@ -39,6 +39,8 @@ struct ObjectExtractionOptions {
     v("fit_initial_gate_m", fit.initial_gate_m);
     v("fit_min_gate_m", fit.min_gate_m);
     v("fit_min_side_points", fit.min_side_points);
+    v("fit_robust_start", fit.robust_start);
+    v("fit_start_band_fraction", fit.start_band_fraction);
   }
   void validate() const;
 };

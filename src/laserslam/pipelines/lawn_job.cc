@@ -201,6 +201,12 @@ LawnJobOptions::LawnJobOptions() {
   poses.gps_antenna_m = {0.0, 0.0, 1.2};
   level_map.range_data.max_usable_range_m = 8.0;
   level_map.range_data.no_return_clear_distance_m = 5.0;
+  // A garden's level scans overlap little: a station that sees a table face and two posts that
+  // its neighbour also saw is a good match with few points. 10 points and 5 % of the scan
+  // (instead of 30 and 20 %) let those pairs in; at 50 cm GPS they took the table's worst
+  // error over 30 seeds from 54 to 22 mm (docs/lawn.md).
+  matcher.min_matched_points = 10;
+  matcher.min_matched_fraction = 0.05;
 }
 
 void StationOptions::validate() const {
