@@ -22,6 +22,11 @@ TEST(LawnExperiment, TableAndFlowerBedSizesOnTheSimulatedLawnForTwoSeeds) {
   // Experiment 2, with 3D perception: the flower bed (2280 × 1030 mm) within ±15 mm...
   EXPECT_EQ(m.number("gps_2cm_bed_found_runs"), 2.0);
   EXPECT_LE(m.number("gps_2cm_bed_worst_error_mm"), 15.0);
+  // The stations against the truth: averaged 2 cm fixes leave them millimetres apart (measured
+  // 5 mm rms, 12 mm worst over 10 seeds); a station off by its whole place would show here.
+  EXPECT_GT(m.number("gps_2cm_station_error_rms_mm"), 0.5);
+  EXPECT_LT(m.number("gps_2cm_station_error_rms_mm"), 15.0);
+  EXPECT_LT(m.number("gps_2cm_station_error_worst_mm"), 30.0);
   // ...and nothing at its place in the level scans alone.
   EXPECT_EQ(m.number("level_only_runs"), 2.0);
   EXPECT_EQ(m.number("bed_seen_level_only_runs"), 0.0);
