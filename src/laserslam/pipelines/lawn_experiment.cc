@@ -11,6 +11,7 @@
 #include "laserslam/grid/map_export.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/image_file.h"
+#include "laserslam/io/number_format.h"
 #include "laserslam/perception/lawn_map_output.h"
 #include "laserslam/pipelines/lawn_truth.h"
 #include "laserslam/sim/scenarios.h"
@@ -158,12 +159,6 @@ std::string key_for(double gps_noise_m) {
   return text;
 }
 
-std::string mm(double value, int digits = 1) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", digits, value);
-  return text;
-}
-
 std::string signed_mm(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%+.1f", value);
@@ -183,10 +178,10 @@ void add_stats(Metrics& metrics, const std::string& prefix, const DimensionStats
 std::string stats_row(const std::string& label, const DimensionStats& s) {
   if (s.found == 0)
     return "| " + label + " | not found in " + std::to_string(s.runs) + " runs | | | |\n";
-  return "| " + label + " | " + mm(s.length_mean_mm) + " × " + mm(s.width_mean_mm) + " | " +
-         signed_mm(s.length_mean_error_mm) + " / " + signed_mm(s.width_mean_error_mm) + " | " +
-         mm(s.worst_error_mm) + " | " + std::to_string(s.found) + "/" + std::to_string(s.runs) +
-         " |\n";
+  return "| " + label + " | " + format_fixed(s.length_mean_mm, 1) + " × " +
+         format_fixed(s.width_mean_mm, 1) + " | " + signed_mm(s.length_mean_error_mm) + " / " +
+         signed_mm(s.width_mean_error_mm) + " | " + format_fixed(s.worst_error_mm, 1) + " | " +
+         std::to_string(s.found) + "/" + std::to_string(s.runs) + " |\n";
 }
 
 RgbImage picture(const LawnJobResult& result) {
@@ -311,21 +306,25 @@ void report_placement(std::ostringstream& report, Metrics& metrics, const Placem
   metrics.set("bed_seen_level_only_runs", run.bed_seen_level_only);
   metrics.set("level_only_runs", run.level_only_runs);
   const auto at = [](const Eigen::Vector3d& p) {
-    return "(" + mm(p.x(), 2) + ", " + mm(p.y(), 2) + ") m, " + mm(p.z(), 0) + "°";
+    return "(" + format_fixed(p.x(), 2) + ", " + format_fixed(p.y(), 2) + ") m, " +
+           format_fixed(p.z(), 0) + "°";
   };
   report << "## The scenario as shipped\n\nTable at " << at(place.table) << "; flower bed at "
          << at(place.bed) << " (every face of both is seen by some scan point).\n\n"
          << "### Our measurement beside the thesis's (first seed, GPS "
-         << mm(100.0 * options.gps_noise_m.front(), 0) << " cm, no refinement)\n\n"
+         << format_fixed(100.0 * options.gps_noise_m.front(), 0) << " cm, no refinement)\n\n"
          << "| object | true (mm) | thesis (mm) | laserslam (mm) |\n|---|---|---|---|\n"
          << "| table (experiment 1, level 2D mapping) | 1050 × 350 | "
-         << mm(kThesisTableLengthMm, 0) << " × " << mm(kThesisTableWidthMm, 0) << " | "
-         << (run.first_table.found
-                 ? mm(run.first_table.length_mm) + " × " + mm(run.first_table.width_mm)
-                 : std::string("not found"))
+         << format_fixed(kThesisTableLengthMm, 0) << " × " << format_fixed(kThesisTableWidthMm, 0)
+         << " | "
+         << (run.first_table.found ? format_fixed(run.first_table.length_mm, 1) + " × " +
+                                         format_fixed(run.first_table.width_mm, 1)
+                                   : std::string("not found"))
          << " |\n| flower bed (experiment 2, 2D mapping with 3D perception) | 2280 × 1030 | "
-         << mm(kThesisBedLengthMm, 0) << " × " << mm(kThesisBedWidthMm, 0) << " | "
-         << (run.first_bed.found ? mm(run.first_bed.length_mm) + " × " + mm(run.first_bed.width_mm)
+         << format_fixed(kThesisBedLengthMm, 0) << " × " << format_fixed(kThesisBedWidthMm, 0)
+         << " | "
+         << (run.first_bed.found ? format_fixed(run.first_bed.length_mm, 1) + " × " +
+                                       format_fixed(run.first_bed.width_mm, 1)
                                  : std::string("not found"))
          << " |\n\n### Experiment 1: level 2D mapping of the table\n\n"
          << "Mean measured size, mean signed error (length / width), worst |error| of either "
@@ -333,9 +332,9 @@ void report_placement(std::ostringstream& report, Metrics& metrics, const Placem
          << "| GPS noise | mean size (mm) | mean error (mm) | worst (mm) | found |\n"
          << "|---|---|---|---|---|\n";
   for (const auto& row : run.rows) {
-    report << stats_row(mm(100.0 * row.gps, 0) + " cm", row.table[0]);
+    report << stats_row(format_fixed(100.0 * row.gps, 0) + " cm", row.table[0]);
     if (options.refinement_runs) {
-      report << stats_row(mm(100.0 * row.gps, 0) + " cm, refined", row.table[1]);
+      report << stats_row(format_fixed(100.0 * row.gps, 0) + " cm, refined", row.table[1]);
     }
   }
   report << "\nThe flower bed in level scans alone: an object there in " << run.bed_seen_level_only
@@ -344,9 +343,9 @@ void report_placement(std::ostringstream& report, Metrics& metrics, const Placem
          << "| GPS noise | mean size (mm) | mean error (mm) | worst (mm) | found |\n"
          << "|---|---|---|---|---|\n";
   for (const auto& row : run.rows) {
-    report << stats_row(mm(100.0 * row.gps, 0) + " cm", row.bed[0]);
+    report << stats_row(format_fixed(100.0 * row.gps, 0) + " cm", row.bed[0]);
     if (options.refinement_runs) {
-      report << stats_row(mm(100.0 * row.gps, 0) + " cm, refined", row.bed[1]);
+      report << stats_row(format_fixed(100.0 * row.gps, 0) + " cm, refined", row.bed[1]);
     }
   }
   report << "\n### Station poses against the truth\n\n"
@@ -356,9 +355,10 @@ void report_placement(std::ostringstream& report, Metrics& metrics, const Placem
          << "| GPS noise | rms (mm) | worst (mm) |\n|---|---|---|\n";
   for (const auto& row : run.rows) {
     for (int refine = 0; refine < (options.refinement_runs ? 2 : 1); ++refine) {
-      report << "| " << mm(100.0 * row.gps, 0) << " cm" << (refine == 1 ? ", refined" : "") << " | "
-             << mm(row.stations[refine].rms_mean_mm) << " | " << mm(row.stations[refine].worst_mm)
-             << " |\n";
+      report << "| " << format_fixed(100.0 * row.gps, 0) << " cm"
+             << (refine == 1 ? ", refined" : "") << " | "
+             << format_fixed(row.stations[refine].rms_mean_mm, 1) << " | "
+             << format_fixed(row.stations[refine].worst_mm, 1) << " |\n";
     }
   }
   report << "\n";
@@ -380,9 +380,12 @@ LawnExperimentResult run_lawn_experiment(const LawnExperimentOptions& options,
   std::ostringstream report;
   report << "# Lawn mapping with 3D perception: the thesis's experiments on the `lawn` scenario\n\n"
          << "Simulated garden (`laserslam sim --scenario lawn`, 16 × 12 m): SICK LMS200 (180°, "
-         << "0.5°, 8 m, range noise " << mm(1000.0 * options.range_noise_m, 0) << " mm) on a "
-         << "gimbal " << mm(defaults.laser_mount.z_m, 2) << " m up tilting 5..30°, 18 scan points; "
-         << "GPS (white noise per fix, " << mm(defaults.gps.rate_hz, 0) << " Hz, the noise levels "
+         << "0.5°, 8 m, range noise " << format_fixed(1000.0 * options.range_noise_m, 0)
+         << " mm) on a "
+         << "gimbal " << format_fixed(defaults.laser_mount.z_m, 2)
+         << " m up tilting 5..30°, 18 scan points; "
+         << "GPS (white noise per fix, " << format_fixed(defaults.gps.rate_hz, 0)
+         << " Hz, the noise levels "
          << "below) and IMU. " << options.seeds << " seeds per setting. Station poses: the mean "
          << "of the GPS fixes and IMU orientations while the mower stands still at a scan point; "
          << "\"refined\": each station's level scan matched against the other stations' "
@@ -432,10 +435,12 @@ LawnExperimentResult run_lawn_experiment(const LawnExperimentOptions& options,
     result.images.emplace_back("moved_bed_two_passes.png", picture(both));
     report << "## Repeated passes: the flower bed moved between two passes\n\n"
            << "Pass 1 as above (first seed); pass 2, 5 min later, with the bed at ("
-           << mm(options.moved_bed_x_m, 2) << ", " << mm(options.moved_bed_y_m, 2) << ") m turned "
-           << mm(options.moved_bed_yaw_deg, 0)
+           << format_fixed(options.moved_bed_x_m, 2) << ", "
+           << format_fixed(options.moved_bed_y_m, 2) << ") m turned "
+           << format_fixed(options.moved_bed_yaw_deg, 0)
            << "°. Passes found: " << both.metrics.number("passes") << ". Found at the new place: "
-           << (at_new.found ? "yes (" + mm(at_new.length_mm) + " × " + mm(at_new.width_mm) + " mm)"
+           << (at_new.found ? "yes (" + format_fixed(at_new.length_mm, 1) + " × " +
+                                  format_fixed(at_new.width_mm, 1) + " mm)"
                             : std::string("no"))
            << "; at the old place: " << (at_old.found ? "yes" : "no")
            << "; low-object cells left in the old footprint: " << old_cells

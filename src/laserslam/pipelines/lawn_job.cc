@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <unordered_map>
 
@@ -10,6 +9,7 @@
 #include "laserslam/common/validate.h"
 #include "laserslam/geometry/angle.h"
 #include "laserslam/io/image_file.h"
+#include "laserslam/io/number_format.h"
 #include "laserslam/io/tum_file.h"
 #include "laserslam/perception/lawn_map_output.h"
 #include "laserslam/pipelines/station_refinement.h"
@@ -17,15 +17,9 @@
 namespace laserslam {
 namespace {
 
-std::string fixed(double value, int digits = 3) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.*f", digits, value);
-  return text;
-}
-
 [[noreturn]] void fail_scan(const LawnScan& s, const std::string& message) {
   throw InputError(s.file, s.line, s.scan.sensor,
-                   "scan at t=" + fixed(s.scan.timestamp_s) + " " + message);
+                   "scan at t=" + format_fixed(s.scan.timestamp_s, 3) + " " + message);
 }
 
 bool is_level(const LawnScan& scan, const StationOptions& options) {
@@ -38,9 +32,11 @@ void check_tilts(const LawnInput& input, const LaserRigOptions& rig) {
     if (!scan.tilt_rad) fail_scan(scan, "has no gimbal angle (no GIMBAL line before it)");
     const double tilt = *scan.tilt_rad;
     if (tilt < rig.min_tilt_rad || tilt > rig.max_tilt_rad) {
-      fail_scan(scan, "has gimbal tilt " + fixed(tilt, 4) + " rad (" + fixed(rad_to_deg(tilt), 1) +
+      fail_scan(scan, "has gimbal tilt " + format_fixed(tilt, 4) + " rad (" +
+                          format_fixed(rad_to_deg(tilt), 1) +
                           "°) outside [rig.min_tilt_rad, rig.max_tilt_rad] = [" +
-                          fixed(rig.min_tilt_rad, 4) + ", " + fixed(rig.max_tilt_rad, 4) + "] rad");
+                          format_fixed(rig.min_tilt_rad, 4) + ", " +
+                          format_fixed(rig.max_tilt_rad, 4) + "] rad");
     }
   }
 }
