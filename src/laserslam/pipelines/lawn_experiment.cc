@@ -108,17 +108,13 @@ struct StationStats {
 
 Measured measure(const LawnJobResult& result, LawnLayer layer, const Truth& truth) {
   Measured measured;
-  double best = kMatchRadiusM;
-  for (const auto& object : result.objects) {
-    if (object.layer != layer) continue;
-    const double d = (object.fitted.rectangle.center_m - truth.center).norm();
-    if (d >= best) continue;
-    best = d;
-    measured.found = true;
-    measured.length_mm = 1000.0 * object.fitted.rectangle.length_m;
-    measured.width_mm = 1000.0 * object.fitted.rectangle.width_m;
-    measured.center_error_mm = 1000.0 * d;
-  }
+  const LawnObject* object = nearest_object(result.objects, layer, truth.center, kMatchRadiusM);
+  if (object == nullptr) return measured;
+  const OrientedRectangle& r = object->fitted.rectangle;
+  measured.found = true;
+  measured.length_mm = 1000.0 * r.length_m;
+  measured.width_mm = 1000.0 * r.width_m;
+  measured.center_error_mm = 1000.0 * (r.center_m - truth.center).norm();
   return measured;
 }
 

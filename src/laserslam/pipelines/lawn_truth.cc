@@ -67,19 +67,25 @@ std::optional<LawnScenarioInfo> read_lawn_scenario(const std::filesystem::path& 
   return info;
 }
 
+const LawnObject* nearest_object(const std::vector<LawnObject>& objects, LawnLayer layer,
+                                 const Eigen::Vector2d& center_m, double radius_m) {
+  const LawnObject* best = nullptr;
+  double best_distance = radius_m;
+  for (const auto& object : objects) {
+    if (object.layer != layer) continue;
+    const double d = (object.fitted.rectangle.center_m - center_m).norm();
+    if (d < best_distance) {
+      best_distance = d;
+      best = &object;
+    }
+  }
+  return best;
+}
+
 void add_truth_metrics(Metrics& metrics, const std::vector<LawnObject>& objects,
                        const std::vector<LawnTruthObject>& truth, double match_radius_m) {
   for (const auto& t : truth) {
-    const LawnObject* best = nullptr;
-    double best_distance = match_radius_m;
-    for (const auto& object : objects) {
-      if (object.layer != t.layer) continue;
-      const double d = (object.fitted.rectangle.center_m - t.center_m).norm();
-      if (d < best_distance) {
-        best_distance = d;
-        best = &object;
-      }
-    }
+    const LawnObject* best = nearest_object(objects, t.layer, t.center_m, match_radius_m);
     const std::string key = "truth_" + t.name;
     metrics.set(key + "_found", best != nullptr);
     if (best == nullptr) continue;
@@ -88,7 +94,7 @@ void add_truth_metrics(Metrics& metrics, const std::vector<LawnObject>& objects,
     metrics.set(key + "_width_m", r.width_m);
     metrics.set(key + "_length_error_mm", 1000.0 * (r.length_m - t.length_m));
     metrics.set(key + "_width_error_mm", 1000.0 * (r.width_m - t.width_m));
-    metrics.set(key + "_center_error_mm", 1000.0 * best_distance);
+    metrics.set(key + "_center_error_mm", 1000.0 * (r.center_m - t.center_m).norm());
   }
 }
 

@@ -35,6 +35,11 @@ struct LawnScenarioInfo {
 // the file and key for a malformed datum or object entry.
 std::optional<LawnScenarioInfo> read_lawn_scenario(const std::filesystem::path& directory);
 
+// The object of `layer` whose fitted rectangle's centre lies nearest `center_m`, if one lies
+// closer than `radius_m`; nullptr otherwise.
+const LawnObject* nearest_object(const std::vector<LawnObject>& objects, LawnLayer layer,
+                                 const Eigen::Vector2d& center_m, double radius_m);
+
 // The object of the truth's layer nearest its centre (within match_radius_m) against the truth,
 // as truth_<name>_found, _length_m, _width_m, _length_error_mm, _width_error_mm (signed) and
 // _center_error_mm. The objects must be in the truth's frame (the map frame anchored at the
