@@ -2,6 +2,8 @@
 // (with GIMBAL lines), the GPS log and the IMU log of a folder.
 // laserslam experiment lawn --out DIR: the thesis's two experiments on the simulated lawn.
 #include <cstdio>
+#include <optional>
+#include <vector>
 
 #include "cli.h"
 #include "commands.h"
@@ -73,11 +75,15 @@ void add_lawn_command(CLI::App& app) {
     // simulator wrote beside the logs), so that objects keep their coordinates across runs;
     // without one, at the first GPS fix.
     const std::optional<LawnScenarioInfo> scenario = read_lawn_scenario(arguments->input);
+    std::optional<std::vector<double>> scenario_datum;
+    if (scenario && scenario->datum) {
+      scenario_datum = {scenario->datum->latitude_deg, scenario->datum->longitude_deg,
+                        scenario->datum->altitude_m};
+    }
     std::string frame = "enu_configured_datum";
     auto& origin = options.job.poses.origin_lat_lon_alt;
-    if (origin.empty() && scenario && scenario->datum) {
-      origin = {scenario->datum->latitude_deg, scenario->datum->longitude_deg,
-                scenario->datum->altitude_m};
+    if (origin.empty() && scenario_datum) {
+      origin = *scenario_datum;
       frame = "enu_scenario_datum";
     } else if (origin.empty()) {
       frame = "enu_first_fix";
@@ -87,10 +93,7 @@ void add_lawn_command(CLI::App& app) {
                    "fix\n");
     }
     // Simulator truth is in the world frame, east-north-up at the scenario's datum.
-    const bool truth_comparable =
-        scenario && scenario->datum &&
-        origin == std::vector<double>{scenario->datum->latitude_deg, scenario->datum->longitude_deg,
-                                      scenario->datum->altitude_m};
+    const bool truth_comparable = scenario_datum && origin == *scenario_datum;
     const OutputDirectory output_directory(arguments->out);
     ProgressReporter progress("lawn", "scans", !arguments->quiet);
     LawnJobResult result = run_lawn_job(input, options.job, progress.callback());
