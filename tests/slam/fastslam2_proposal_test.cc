@@ -5,34 +5,22 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "support/landmark_fixtures.h"
+
 namespace laserslam {
 namespace {
-
-Landmark observation(const Eigen::Vector2d& in_base, double sigma) {
-  Landmark l;
-  l.position_m = in_base;
-  l.covariance = Eigen::Matrix2d::Identity() * sigma * sigma;
-  return l;
-}
-
-LandmarkEstimate known_landmark(double x, double y, double sigma) {
-  LandmarkEstimate e;
-  e.mean = {x, y};
-  e.covariance = Eigen::Matrix2d::Identity() * sigma * sigma;
-  return e;
-}
 
 TEST(LandmarkPoseProposal, PreciseLandmarksPullThePoseToTheTruth) {
   // Truth (1.0, 0.5, 0.1); odometry predicts (1.2, 0.4, 0.05) with a loose prior.
   const Pose2 truth(1.0, 0.5, 0.1);
   const Pose2 predicted(1.2, 0.4, 0.05);
   const Eigen::Matrix3d prior = Eigen::Vector3d(0.3 * 0.3, 0.3 * 0.3, 0.1 * 0.1).asDiagonal();
-  const std::vector<LandmarkEstimate> landmarks = {known_landmark(6.0, 0.0, 0.01),
-                                                   known_landmark(4.0, 4.0, 0.01),
-                                                   known_landmark(0.0, -4.0, 0.01)};
+  const std::vector<LandmarkEstimate> landmarks = {testing::estimate({6.0, 0.0}, 0.01),
+                                                   testing::estimate({4.0, 4.0}, 0.01),
+                                                   testing::estimate({0.0, -4.0}, 0.01)};
   std::vector<Landmark> seen;
   for (const auto& landmark : landmarks) {
-    seen.push_back(observation(predict_observation(truth, landmark.mean), 0.01));
+    seen.push_back(testing::observation(predict_observation(truth, landmark.mean), 0.01));
   }
   std::vector<MatchedObservation> matched;
   for (std::size_t i = 0; i < seen.size(); ++i) matched.push_back({&seen[i], &landmarks[i]});
@@ -49,8 +37,8 @@ TEST(LandmarkPoseProposal, PreciseLandmarksPullThePoseToTheTruth) {
 TEST(LandmarkPoseProposal, WeightIsHigherWhenThePredictionExplainsTheObservations) {
   const Pose2 truth(0.0, 0.0, 0.0);
   const Eigen::Matrix3d prior = Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.02 * 0.02).asDiagonal();
-  const LandmarkEstimate landmark = known_landmark(5.0, 1.0, 0.02);
-  const Landmark seen = observation(predict_observation(truth, landmark.mean), 0.02);
+  const LandmarkEstimate landmark = testing::estimate({5.0, 1.0}, 0.02);
+  const Landmark seen = testing::observation(predict_observation(truth, landmark.mean), 0.02);
   const std::vector<MatchedObservation> matched = {{&seen, &landmark}};
   const double good = landmark_pose_proposal(truth, prior, matched).log_weight;
   const double poor = landmark_pose_proposal(Pose2(0.3, -0.2, 0.05), prior, matched).log_weight;
@@ -60,8 +48,8 @@ TEST(LandmarkPoseProposal, WeightIsHigherWhenThePredictionExplainsTheObservation
 TEST(LandmarkPoseProposal, AnExactPredictionStaysPut) {
   const Pose2 predicted(2.0, -1.0, 0.4);
   const Eigen::Matrix3d prior = Eigen::Matrix3d::Identity() * 0.01;
-  const LandmarkEstimate landmark = known_landmark(5.0, 1.0, 0.05);
-  const Landmark seen = observation(predict_observation(predicted, landmark.mean), 0.05);
+  const LandmarkEstimate landmark = testing::estimate({5.0, 1.0}, 0.05);
+  const Landmark seen = testing::observation(predict_observation(predicted, landmark.mean), 0.05);
   const LandmarkPoseProposal proposal =
       landmark_pose_proposal(predicted, prior, {{&seen, &landmark}});
   EXPECT_TRUE(proposal.mean.isApprox(Eigen::Vector3d(2.0, -1.0, 0.4), 1e-9));

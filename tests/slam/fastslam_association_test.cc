@@ -4,29 +4,15 @@
 
 #include <cmath>
 
+#include "support/landmark_fixtures.h"
+
 namespace laserslam {
 namespace {
 
-Landmark observation(double x, double y, double sigma = 0.02) {
-  Landmark l;
-  l.position_m = {x, y};
-  l.covariance = Eigen::Matrix2d::Identity() * sigma * sigma;
-  return l;
-}
-
-LandmarkEstimate estimate(double x, double y, double sigma = 0.05,
-                          LandmarkKind kind = LandmarkKind::kCorner) {
-  LandmarkEstimate e;
-  e.mean = {x, y};
-  e.covariance = Eigen::Matrix2d::Identity() * sigma * sigma;
-  e.kind = kind;
-  return e;
-}
-
 TEST(AssociateObservations, NearestWithinGateOrNew) {
   PersistentArray<LandmarkEstimate> map;
-  map.push_back(estimate(5.0, 0.0));
-  map.push_back(estimate(5.0, 2.0));
+  map.push_back(testing::estimate({5.0, 0.0}, 0.05));
+  map.push_back(testing::estimate({5.0, 2.0}, 0.05));
   const Pose2 pose(0.0, 0.0, 0.0);
   for (const auto method :
        {FastSlamAssociation::kLocation, FastSlamAssociation::kMaximumLikelihood}) {
@@ -34,7 +20,9 @@ TEST(AssociateObservations, NearestWithinGateOrNew) {
     settings.method = method;
     const auto matches = associate_observations(
         pose, Eigen::Matrix3d::Zero(),
-        {observation(5.05, 0.02), observation(4.98, 1.95), observation(9.0, 9.0)}, map, settings);
+        {testing::observation({5.05, 0.02}, 0.02), testing::observation({4.98, 1.95}, 0.02),
+         testing::observation({9.0, 9.0}, 0.02)},
+        map, settings);
     ASSERT_EQ(matches.size(), 3U);
     EXPECT_EQ(matches[0], std::optional<std::size_t>(0));
     EXPECT_EQ(matches[1], std::optional<std::size_t>(1));
@@ -44,17 +32,18 @@ TEST(AssociateObservations, NearestWithinGateOrNew) {
 
 TEST(AssociateObservations, OneToOneAndKindsNeverMix) {
   PersistentArray<LandmarkEstimate> map;
-  map.push_back(estimate(5.0, 0.0));
-  map.push_back(estimate(6.0, 0.0, 0.05, LandmarkKind::kPole));
+  map.push_back(testing::estimate({5.0, 0.0}, 0.05));
+  map.push_back(testing::estimate({6.0, 0.0}, 0.05, LandmarkKind::kPole));
   AssociationSettings settings;
   settings.method = FastSlamAssociation::kLocation;
-  Landmark pole = observation(5.0, 0.05);
+  Landmark pole = testing::observation({5.0, 0.05}, 0.02);
   pole.kind = LandmarkKind::kPole;
   // Two corner observations near the one corner: the nearer gets it, the other is new. The pole
   // observation is nearer to the corner than to the pole but only a pole can take it.
-  const auto matches =
-      associate_observations(Pose2(), Eigen::Matrix3d::Zero(),
-                             {observation(5.2, 0.0), observation(5.03, 0.0), pole}, map, settings);
+  const auto matches = associate_observations(
+      Pose2(), Eigen::Matrix3d::Zero(),
+      {testing::observation({5.2, 0.0}, 0.02), testing::observation({5.03, 0.0}, 0.02), pole}, map,
+      settings);
   EXPECT_FALSE(matches[0].has_value());
   EXPECT_EQ(matches[1], std::optional<std::size_t>(0));
   EXPECT_FALSE(matches[2].has_value()) << "pole at 1 m from the only pole: beyond the 0.6 m gate";
@@ -64,11 +53,11 @@ TEST(AssociateObservations, MaximumLikelihoodUsesTheUncertaintyLocationDoesNot) 
   // Landmark A is well known, B is uncertain along y. An observation 0.25 m from A and 0.35 m
   // from B along B's uncertain axis: location picks A, the likelihood picks B.
   PersistentArray<LandmarkEstimate> map;
-  map.push_back(estimate(5.0, 0.0, 0.02));
-  LandmarkEstimate b = estimate(5.0, 0.6);
+  map.push_back(testing::estimate({5.0, 0.0}, 0.02));
+  LandmarkEstimate b = testing::estimate({5.0, 0.6}, 0.05);
   b.covariance << 0.02 * 0.02, 0.0, 0.0, 0.3 * 0.3;
   map.push_back(b);
-  const std::vector<Landmark> observations = {observation(5.0, 0.25)};
+  const std::vector<Landmark> observations = {testing::observation({5.0, 0.25}, 0.02)};
   AssociationSettings location;
   location.method = FastSlamAssociation::kLocation;
   AssociationSettings likelihood;
@@ -82,8 +71,8 @@ TEST(AssociateObservations, MaximumLikelihoodUsesTheUncertaintyLocationDoesNot) 
 
 TEST(AssociateObservations, PoseUncertaintyWidensTheLikelihoodGate) {
   PersistentArray<LandmarkEstimate> map;
-  map.push_back(estimate(5.0, 0.0, 0.02));
-  const std::vector<Landmark> observations = {observation(5.0, 0.4)};
+  map.push_back(testing::estimate({5.0, 0.0}, 0.02));
+  const std::vector<Landmark> observations = {testing::observation({5.0, 0.4}, 0.02)};
   const AssociationSettings settings;
   EXPECT_FALSE(
       associate_observations(Pose2(), Eigen::Matrix3d::Zero(), observations, map, settings)[0]);

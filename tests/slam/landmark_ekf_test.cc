@@ -4,15 +4,10 @@
 
 #include <cmath>
 
+#include "support/landmark_fixtures.h"
+
 namespace laserslam {
 namespace {
-
-Landmark observation(double x, double y, double sigma) {
-  Landmark l;
-  l.position_m = {x, y};
-  l.covariance = Eigen::Matrix2d::Identity() * sigma * sigma;
-  return l;
-}
 
 TEST(ObservationModel, PredictsInTheBaseFrameWithExactJacobians) {
   const Pose2 pose(1.0, 2.0, 0.7);
@@ -42,7 +37,7 @@ TEST(GaussianLogLikelihood, MatchesTheDensity) {
 
 TEST(LandmarkEkf, InitializesInTheMapFrame) {
   const Pose2 pose(1.0, 2.0, M_PI / 2);
-  Landmark seen = observation(3.0, 0.0, 0.1);
+  Landmark seen = testing::observation({3.0, 0.0}, 0.1);
   seen.covariance(0, 0) = 0.04;  // 0.2 m along the beam, 0.1 m across
   seen.kind = LandmarkKind::kPole;
   const LandmarkEstimate landmark = initialize_landmark(pose, seen);
@@ -61,7 +56,8 @@ TEST(LandmarkEkf, EqualUncertaintiesMeetHalfWay) {
   prior.mean = {5.0, 0.0};
   prior.covariance = Eigen::Matrix2d::Identity() * 0.01;
   prior.hits = 4;
-  const LandmarkEstimate posterior = update_landmark(prior, Pose2(), observation(5.2, 0.0, 0.1));
+  const LandmarkEstimate posterior =
+      update_landmark(prior, Pose2(), testing::observation({5.2, 0.0}, 0.1));
   EXPECT_TRUE(posterior.mean.isApprox(Eigen::Vector2d(5.1, 0.0), 1e-12));
   EXPECT_TRUE(posterior.covariance.isApprox(Eigen::Matrix2d::Identity() * 0.005, 1e-12));
   EXPECT_EQ(posterior.hits, 4) << "counts are the caller's";
@@ -73,7 +69,7 @@ TEST(LandmarkEkf, PreciseObservationDominatesFromARotatedPose) {
   prior.covariance = Eigen::Matrix2d::Identity();
   // Seen from (0, 0, 90°) at 3.5 m straight ahead, i.e. at (0, 3.5) in the map, 1 cm sigma.
   const LandmarkEstimate posterior =
-      update_landmark(prior, Pose2(0.0, 0.0, M_PI / 2), observation(3.5, 0.0, 0.01));
+      update_landmark(prior, Pose2(0.0, 0.0, M_PI / 2), testing::observation({3.5, 0.0}, 0.01));
   EXPECT_NEAR(posterior.mean.x(), 0.0, 1e-9);
   EXPECT_NEAR(posterior.mean.y(), 3.5, 1e-3);
   EXPECT_LT(posterior.covariance.trace(), 2.1e-4);
@@ -81,7 +77,7 @@ TEST(LandmarkEkf, PreciseObservationDominatesFromARotatedPose) {
 }
 
 TEST(LandmarkEkf, NewLandmarkLikelihoodIsTheDensityAtTheGate) {
-  const Landmark seen = observation(1.0, 1.0, 0.1);
+  const Landmark seen = testing::observation({1.0, 1.0}, 0.1);
   // At Mahalanobis distance 3 along x: innovation (0.3, 0) under 0.01 I.
   EXPECT_NEAR(new_landmark_log_likelihood(seen, 3.0),
               gaussian_log_likelihood({0.3, 0.0}, seen.covariance), 1e-12);
