@@ -3,7 +3,7 @@
 # the modules below it (docs/architecture.md), so the layering is checked by the linker.
 function(laserslam_module name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cc")
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cc")
   if(sources)
     add_library(laserslam_${name} STATIC ${sources})
     target_include_directories(laserslam_${name} PUBLIC "${PROJECT_SOURCE_DIR}/src")
@@ -20,7 +20,7 @@ endfunction()
 # laserslam_tests(NAME DEPS ...) builds tests/NAME/*.cc into one GoogleTest executable.
 function(laserslam_tests name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cc")
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cc")
   if(NOT sources)
     return()
   endif()

@@ -14,6 +14,7 @@ struct SlamArguments {
   std::string log;
   std::string out;
   std::string resume;
+  std::string method;         // empty: from the options
   std::size_t particles = 0;  // 0: from the options
   std::size_t threads = 0;
   bool no_odometry = false;
@@ -49,12 +50,18 @@ void add_slam_command(CLI::App& app) {
   auto arguments = std::make_shared<SlamArguments>();
   CLI::App* command = app.add_subcommand(
       "slam",
-      "Particle-filter SLAM from a log: map.pgm/yaml/png, trajectory.tum, corrected.log, "
-      "state.lss, neff.csv, metrics.json");
+      "SLAM from a log (graph with loop closure, or particle filter plus graph): "
+      "map.pgm/yaml/png, trajectory.tum, corrected.log, state.lss, neff.csv, metrics.json");
   command->add_option("--log", arguments->log, "Laser log (CARMEN, plain or .gz)")->required();
   command->add_option("--out", arguments->out, "Output folder")->required();
   command->add_option("--resume", arguments->resume,
                       "Continue the map of an earlier run (its output folder, holding state.lss)");
+  command
+      ->add_option("--method", arguments->method,
+                   "graph: scan-to-submap front end and loop-closing graph (no particles); "
+                   "filter: particle filter with the same graph behind it (same as --set "
+                   "method=...)")
+      ->check(CLI::IsMember({"graph", "filter"}));
   CLI::Option* particles = command->add_option(
       "--particles", arguments->particles, "Number of particles (same as --set slam.particles=N)");
   CLI::Option* threads = command->add_option(
@@ -70,8 +77,11 @@ void add_slam_command(CLI::App& app) {
   arguments->config.add_to(*command);
   command->callback([arguments, particles, threads] {
     SlamJobOptions options = arguments->config.load(SlamJobOptions{});
+    if (!arguments->method.empty()) {
+      options.method = arguments->method == "graph" ? SlamMethod::kGraph : SlamMethod::kFilter;
+    }
     if (particles->count() > 0) options.slam.particles = arguments->particles;
-    if (threads->count() > 0) options.slam.threads = arguments->threads;
+    if (threads->count() > 0) options.slam.threads = options.back_end.threads = arguments->threads;
     if (arguments->no_odometry) options.slam.motion_source = MotionSource::kNone;
     options.validate();
     std::optional<SlamState> resume;
@@ -101,8 +111,8 @@ void add_slam_command(CLI::App& app) {
     }
     write_slam_job_outputs(arguments->out, result, options, open);
     if (!arguments->quiet) {
-      std::printf("%zu scans, %zu updates, %zu resamplings, %.1f s; outputs in %s\n",
-                  result.statistics.scans, result.statistics.updates, result.statistics.resamplings,
+      std::printf("%zu scans, %zu graph nodes, %zu loop closures, %.1f s; outputs in %s\n",
+                  result.scans, result.graph.nodes, result.graph.closures_taken,
                   result.metrics.number("wall_time_s"), arguments->out.c_str());
     }
   });

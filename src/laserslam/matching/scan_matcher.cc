@@ -157,11 +157,8 @@ int ScanMatcher::refine(const DistanceField& field, const std::vector<Eigen::Vec
 }
 
 Pose2 ScanMatcher::search(const DistanceField& field, const std::vector<Eigen::Vector2d>& points,
-                          const Pose2& initial) const {
-  if (points.empty() ||
-      (options_.search_linear_window_m <= 0.0 && options_.search_angular_window_rad <= 0.0)) {
-    return initial;
-  }
+                          const Pose2& initial, const SearchWindow& window) const {
+  if (points.empty() || (window.linear_m <= 0.0 && window.angular_rad <= 0.0)) return initial;
   const double resolution = field.resolution_m();
   const double sigma = options_.sigma_m * options_.coarse_sigma_factor;
   std::array<float, 256> likelihood{};
@@ -173,9 +170,8 @@ Pose2 ScanMatcher::search(const DistanceField& field, const std::vector<Eigen::V
   // A typical point moves by about one coarse kernel width per angular step.
   const double angular_step = std::min(0.05, sigma / (1.5 * rotation_scale(points)));
   const int angular_steps =
-      static_cast<int>(std::ceil(options_.search_angular_window_rad / angular_step));
-  const int linear_steps =
-      static_cast<int>(std::ceil(options_.search_linear_window_m / resolution));
+      static_cast<int>(std::ceil(window.angular_rad / angular_step));
+  const int linear_steps = static_cast<int>(std::ceil(window.linear_m / resolution));
   std::vector<Cell> cells(points.size());
   double best_score = -1.0;
   Pose2 best = initial;
@@ -202,12 +198,17 @@ Pose2 ScanMatcher::search(const DistanceField& field, const std::vector<Eigen::V
 
 ScanMatch ScanMatcher::match(const DistanceField& field, const std::vector<Eigen::Vector2d>& points,
                              const Pose2& initial) const {
+  return match(field, points, initial, window());
+}
+
+ScanMatch ScanMatcher::match(const DistanceField& field, const std::vector<Eigen::Vector2d>& points,
+                             const Pose2& initial, const SearchWindow& window) const {
   ScanMatch result;
   result.pose = initial;
   result.points = points.size();
   if (points.size() < options_.min_points) return result;
   const double lever = rotation_scale(points);
-  const Pose2 start = search(field, points, initial);
+  const Pose2 start = search(field, points, initial, window);
   Eigen::Vector3d pose(start.x(), start.y(), start.theta());
   if (options_.coarse_sigma_factor > 1.0) {
     result.iterations += refine(field, points, pose, coarse_, lever, 0.1 * options_.sigma_m);

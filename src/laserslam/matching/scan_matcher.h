@@ -6,6 +6,7 @@
 
 #include "laserslam/geometry/pose2.h"
 #include "laserslam/matching/distance_field.h"
+#include "laserslam/matching/search_window.h"
 
 namespace laserslam {
 
@@ -71,11 +72,18 @@ class ScanMatcher {
   explicit ScanMatcher(const ScanMatcherOptions& options = {});
   const ScanMatcherOptions& options() const { return options_; }
 
+  // Searches the options' window around `initial`, then refines.
   ScanMatch match(const DistanceField& field, const std::vector<Eigen::Vector2d>& points,
                   const Pose2& initial) const;
-  // The best pose of the correlative search window (the initial guess when it is disabled).
+  // The same with another search window (a window of zero: refinement alone).
+  ScanMatch match(const DistanceField& field, const std::vector<Eigen::Vector2d>& points,
+                  const Pose2& initial, const SearchWindow& window) const;
+  // The best pose of the correlative search window (the initial guess when it is empty).
   Pose2 search(const DistanceField& field, const std::vector<Eigen::Vector2d>& points,
-               const Pose2& initial) const;
+               const Pose2& initial, const SearchWindow& window) const;
+  SearchWindow window() const {
+    return {options_.search_linear_window_m, options_.search_angular_window_rad};
+  }
   // Sum over points of log(exp(-d²/2σ²) + outlier_weight) at `pose`.
   double log_likelihood(const DistanceField& field, const std::vector<Eigen::Vector2d>& points,
                         const Pose2& pose) const;

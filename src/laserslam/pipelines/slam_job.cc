@@ -21,9 +21,106 @@ const char* motion_source_name(MotionSource source) {
 
 void SlamJobOptions::validate() const {
   validate_nested(slam, "slam");
+  validate_nested(local_slam, "local_slam");
+  validate_nested(back_end, "back_end");
   validate_nested(refinement, "refinement");
   validate_nested(map_export, "map_export");
 }
+
+namespace {
+
+RbpfStart resume_start(const SlamJobOptions& options, const std::optional<SlamState>& resume) {
+  RbpfStart start;
+  if (!resume) return start;
+  if (resume->grid.resolution_m() != options.slam.grid.resolution_m) {
+    char message[160];
+    std::snprintf(message, sizeof(message),
+                  "saved map has %g m cells, the options ask for %g m (slam.grid.resolution_m)",
+                  resume->grid.resolution_m(), options.slam.grid.resolution_m);
+    throw InputError(resume->file.empty() ? "resumed state" : resume->file, 0, "resolution_m",
+                     message);
+  }
+  start.pose = resume->pose;
+  start.grid = resume->grid;
+  start.odometry = resume->odometry;
+  return start;
+}
+
+// Why a log gave no scan to map: one error naming what is missing.
+[[noreturn]] void fail_without_scans(const SlamEstimate& estimate, const std::string& log,
+                                     bool resumed) {
+  if (estimate.scans_without_odometry > 0) {
+    throw InputError(log, 0, "odometry",
+                     "log has laser scans but no odometry; run without odometry with --set "
+                     "slam.motion_source=none");
+  }
+  if (resumed && estimate.other_laser_scans > 0) {
+    throw InputError(log, 0, estimate.laser,
+                     "log holds no scans of laser '" + estimate.laser +
+                         "', which the resumed map was built from");
+  }
+  throw InputError(log, 0, "", "log holds no laser scans");
+}
+
+// The map of the estimate's map scans at their poses (with the distance field the refinement
+// matches against), or the best particle's when there was no back end.
+MatchableMap estimate_map(const SourceOpener& open, const SlamEstimate& estimate,
+                          const SlamJobOptions& options) {
+  if (!estimate.graph && estimate.filter_map) return *estimate.filter_map;
+  RefinementInput input;
+  input.trajectory = estimate.trajectory;
+  input.map_scans = estimate.map_scans;
+  input.laser = estimate.laser;
+  input.with_odometry = options.slam.motion_source == MotionSource::kOdometry;
+  return build_map_at(open, input, options.slam);
+}
+
+void set_estimate_metrics(const SlamEstimate& estimate, const SlamJobOptions& options,
+                          Metrics& metrics) {
+  metrics.set("method", options.method == SlamMethod::kGraph ? "graph" : "filter");
+  metrics.set("scans", estimate.scans);
+  metrics.set("particles", options.method == SlamMethod::kGraph ? 0 : options.slam.particles);
+  if (estimate.filter) {
+    const RbpfStatistics& statistics = *estimate.filter;
+    metrics.set("updates", statistics.updates);
+    metrics.set("resamplings", statistics.resamplings);
+    metrics.set("proposals", statistics.proposals);
+    metrics.set("fallback_proposals", statistics.fallback_proposals);
+    metrics.set("degenerate_matches", statistics.degenerate_matches);
+    metrics.set("tracked_scans", statistics.tracked_scans);
+    double neff_min = 1e300;
+    double neff_sum = 0.0;
+    for (const NeffSample& sample : statistics.neff) {
+      neff_min = std::min(neff_min, sample.neff);
+      neff_sum += sample.neff;
+    }
+    metrics.set("neff_min", neff_min);
+    metrics.set("neff_mean", neff_sum / static_cast<double>(statistics.neff.size()));
+    metrics.set("neff_final", statistics.neff.back().neff);
+  } else {
+    metrics.set("updates", estimate.map_scans.size());
+  }
+  if (estimate.graph) {
+    const GraphSlamStatistics& graph = estimate.graph->statistics();
+    metrics.set("graph_nodes", graph.nodes);
+    metrics.set("graph_submaps", graph.submaps);
+    metrics.set("graph_optimizations", graph.optimizations);
+    metrics.set("loop_closure_searches", graph.closure_searches);
+    metrics.set("loop_closure_matches", graph.closure_matches);
+    metrics.set("loop_closures", graph.closures_taken);
+    std::size_t rejected = 0;
+    for (const LoopClosureEvent& closure : estimate.graph->loop_closures()) {
+      if (closure.weight < 0.5) ++rejected;
+    }
+    metrics.set("loop_closures_down_weighted", rejected);
+    metrics.set("loop_closure_search_time_s", graph.search_s);
+    metrics.set("graph_optimization_time_s", graph.optimization_s);
+  }
+  metrics.set("scans_without_odometry", estimate.scans_without_odometry);
+  metrics.set("other_laser_scans", estimate.other_laser_scans);
+}
+
+}  // namespace
 
 SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& options,
                            const std::optional<SlamState>& resume,
@@ -31,70 +128,44 @@ SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& optio
   options.validate();
   const auto start_time = std::chrono::steady_clock::now();
   const bool with_odometry = options.slam.motion_source == MotionSource::kOdometry;
-  std::string laser = options.laser_sensor;
-  RbpfStart start;
-  if (resume) {
-    if (resume->grid.resolution_m() != options.slam.grid.resolution_m) {
-      char message[160];
-      std::snprintf(message, sizeof(message),
-                    "saved map has %g m cells, the options ask for %g m (slam.grid.resolution_m)",
-                    resume->grid.resolution_m(), options.slam.grid.resolution_m);
-      throw InputError(resume->file.empty() ? "resumed state" : resume->file, 0, "resolution_m",
-                       message);
-    }
-    if (laser.empty()) laser = resume->laser_sensor;
-    start.pose = resume->pose;
-    start.grid = resume->grid;
-    start.odometry = resume->odometry;
-  }
-  Rbpf filter(options.slam, std::move(start));
-  SlamJobResult result;
-  const auto source = open();
-  ScanStream stream(*source, laser, with_odometry);
-  while (auto item = stream.next()) {
-    filter.add_scan(*item->scan, item->odometry);
-    result.filter_trajectory.push_back({item->scan->timestamp_s, Pose2()});
-    if (item->odometry) result.odometry.push_back({item->scan->timestamp_s, *item->odometry});
-    if (progress && filter.statistics().scans % 16 == 0) {
-      progress({filter.statistics().scans, 0, source->fraction_consumed()});
-    }
-  }
-  laser = stream.laser();
-  if (filter.statistics().scans == 0) {
-    if (stream.scans_without_odometry() > 0) {
-      throw InputError(source->name(), 0, "odometry",
-                       "log has laser scans but no odometry; run without odometry with --set "
-                       "slam.motion_source=none");
-    }
-    if (resume && stream.other_laser_scans() > 0) {
-      throw InputError(
-          source->name(), 0, laser,
-          "log holds no scans of laser '" + laser + "', which the resumed map was built from");
-    }
-    throw InputError(source->name(), 0, "", "log holds no laser scans");
-  }
-  const double filter_s =
+  SlamEstimatorSetup setup{&options.slam,
+                           &options.local_slam,
+                           &options.back_end,
+                           options.back_end_enabled,
+                           options.laser_sensor.empty() && resume ? resume->laser_sensor
+                                                                   : options.laser_sensor,
+                           resume_start(options, resume),
+                           progress};
+  SlamEstimate estimate = options.method == SlamMethod::kGraph
+                              ? run_graph_estimate(open, setup)
+                              : run_filter_estimate(open, std::move(setup));
+  if (estimate.scans == 0) fail_without_scans(estimate, open()->name(), resume.has_value());
+  const double estimate_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
-  const RbpfStatistics& statistics = filter.statistics();
-  result.statistics = statistics;
-  result.filter_trajectory = filter.trajectory();
-  if (!with_odometry) result.odometry.clear();
+  SlamJobResult result;
+  if (estimate.filter) result.statistics = *estimate.filter;
+  if (estimate.graph) {
+    result.graph = estimate.graph->statistics();
+    result.loop_closures = estimate.graph->loop_closures();
+  }
+  result.filter_trajectory = estimate.front_end;
+  result.odometry = estimate.odometry;
+  result.scans = estimate.scans;
 
-  Trajectory run = result.filter_trajectory;
-  OccupancyGrid grid = filter.best().grid;
+  Trajectory run = estimate.trajectory;
+  MatchableMap map = estimate_map(open, estimate, options);
   RefinementResult refinement;
   if (options.refinement.enabled) {
     RefinementInput input;
-    input.trajectory = result.filter_trajectory;
-    input.odometry = result.odometry;
-    for (const NeffSample& update : statistics.neff) input.map_scans.push_back(update.scan);
-    input.laser = laser;
+    input.trajectory = estimate.trajectory;
+    input.odometry = estimate.odometry;
+    input.map_scans = estimate.map_scans;
+    input.laser = estimate.laser;
     input.with_odometry = with_odometry;
-    refinement =
-        refine_trajectory(open, input, filter.best().field, options.slam, options.refinement);
+    refinement = refine_trajectory(open, input, map.field, options.slam, options.refinement);
     if (refinement.passes > 0) {
       run = refinement.trajectory;
-      grid = std::move(refinement.grid);
+      map.grid = std::move(refinement.grid);
     }
   }
   const double wall_s =
@@ -103,46 +174,29 @@ SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& optio
   if (resume) result.trajectory = resume->trajectory;
   result.trajectory.insert(result.trajectory.end(), run.begin(), run.end());
   SlamState& state = result.state;
-  state.grid = std::move(grid);
+  state.grid = std::move(map.grid);
   state.pose = run.back().pose;
-  state.odometry = filter.last_odometry();
+  state.odometry = estimate.last_odometry;
   if (!with_odometry) state.odometry.reset();
   state.motion_source = motion_source_name(options.slam.motion_source);
-  state.laser_sensor = laser;
-  state.scans = (resume ? resume->scans : 0) + statistics.scans;
-  state.updates = (resume ? resume->updates : 0) + statistics.updates;
+  state.laser_sensor = estimate.laser;
+  state.scans = (resume ? resume->scans : 0) + estimate.scans;
+  state.updates = (resume ? resume->updates : 0) + estimate.map_scans.size();
   state.trajectory = result.trajectory;
 
   Metrics& metrics = result.metrics;
-  metrics.set("scans", statistics.scans);
-  metrics.set("updates", statistics.updates);
-  metrics.set("resamplings", statistics.resamplings);
-  metrics.set("particles", options.slam.particles);
-  metrics.set("proposals", statistics.proposals);
-  metrics.set("fallback_proposals", statistics.fallback_proposals);
-  metrics.set("degenerate_matches", statistics.degenerate_matches);
-  metrics.set("tracked_scans", statistics.tracked_scans);
-  metrics.set("scans_without_odometry", stream.scans_without_odometry());
-  metrics.set("other_laser_scans", stream.other_laser_scans());
+  set_estimate_metrics(estimate, options, metrics);
   metrics.set("resumed", resume.has_value());
   metrics.set("motion_source", motion_source_name(options.slam.motion_source));
-  metrics.set("laser_sensor", laser);
+  metrics.set("laser_sensor", estimate.laser);
   metrics.set("refinement_passes", refinement.passes);
   metrics.set("refinement_constraints", refinement.constraints);
   metrics.set("refinement_chi2_before", refinement.chi_squared_before);
   metrics.set("refinement_chi2_after", refinement.chi_squared_after);
-  double neff_min = 1e300;
-  double neff_sum = 0.0;
-  for (const NeffSample& sample : statistics.neff) {
-    neff_min = std::min(neff_min, sample.neff);
-    neff_sum += sample.neff;
-  }
-  metrics.set("neff_min", neff_min);
-  metrics.set("neff_mean", neff_sum / static_cast<double>(statistics.neff.size()));
-  metrics.set("neff_final", statistics.neff.back().neff);
-  metrics.set("filter_time_s", filter_s);
+  metrics.set("filter_time_s", estimate_s);
   metrics.set("wall_time_s", wall_s);
-  metrics.set("scans_per_second", static_cast<double>(statistics.scans) / std::max(wall_s, 1e-9));
+  metrics.set("scans_per_second",
+              static_cast<double>(estimate.scans) / std::max(wall_s, 1e-9));
   metrics.set("trajectory_length_m", path_length_m(run));
   metrics.set("odometry_length_m", path_length_m(result.odometry));
   metrics.set("resolution_m", options.slam.grid.resolution_m);
@@ -173,7 +227,7 @@ void write_slam_job_outputs(const std::filesystem::path& directory, const SlamJo
     // The log as it is, with this run's scans at their corrected poses (earlier runs' first).
     const auto source = open();
     const bool with_odometry = options.slam.motion_source == MotionSource::kOdometry;
-    std::size_t index = result.trajectory.size() - result.statistics.scans;
+    std::size_t index = result.trajectory.size() - result.scans;
     CarmenWriter writer(directory / "corrected.log");
     writer.write_comment("laserslam slam: scans of laser " + result.state.laser_sensor +
                          " at their corrected poses; odometry as logged");

@@ -8,6 +8,7 @@
 #include "laserslam/grid/map_export.h"
 #include "laserslam/io/metrics.h"
 #include "laserslam/pipelines/scan_stream.h"
+#include "laserslam/pipelines/slam_estimators.h"
 #include "laserslam/pipelines/slam_refinement.h"
 #include "laserslam/pipelines/slam_state.h"
 #include "laserslam/sensors/measurement.h"
@@ -16,7 +17,12 @@
 namespace laserslam {
 
 struct SlamJobOptions {
+  SlamMethod method = SlamMethod::kGraph;
+  // The particle filter (`filter`), and the map and scan matcher options of both methods.
   RbpfOptions slam;
+  LocalSlamOptions local_slam;  // the graph method's front end
+  bool back_end_enabled = true;
+  GraphSlamOptions back_end;  // the loop-closing graph behind either front end
   RefinementOptions refinement;
   MapExportOptions map_export;
   // The laser the map is built from (FLASER, RLASER, a ROS topic); empty: the first one seen.
@@ -24,7 +30,11 @@ struct SlamJobOptions {
 
   template <typename Visitor>
   void visit(Visitor& v) {
+    v("method", method);
     v("slam", slam);
+    v("local_slam", local_slam);
+    v("back_end_enabled", back_end_enabled);
+    v("back_end", back_end);
     v("refinement", refinement);
     v("map_export", map_export);
     v("laser_sensor", laser_sensor);
@@ -35,10 +45,13 @@ struct SlamJobOptions {
 struct SlamJobResult {
   // One pose per scan (a resumed run's earlier scans first): refined, or the best particle's.
   Trajectory trajectory;
-  Trajectory filter_trajectory;  // this run's best particle, before refinement
+  Trajectory filter_trajectory;  // this run's front end (best particle, or local poses)
   Trajectory odometry;           // the odometry of this run's scans, as read
   SlamState state;               // what --resume continues from (map, pose, trajectory)
-  RbpfStatistics statistics;
+  RbpfStatistics statistics;  // the filter's (method filter)
+  GraphSlamStatistics graph;  // the back end's
+  std::vector<LoopClosureEvent> loop_closures;
+  std::size_t scans = 0;  // of this run
   Metrics metrics;
 };
 

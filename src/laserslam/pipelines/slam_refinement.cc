@@ -39,6 +39,20 @@ void for_each_scan(const SourceOpener& open, const RefinementInput& input, Visit
 
 }  // namespace
 
+MatchableMap build_map_at(const SourceOpener& open, const RefinementInput& input,
+                          const RbpfOptions& slam) {
+  std::vector<bool> in_map(input.trajectory.size(), false);
+  for (const std::size_t scan : input.map_scans) {
+    if (scan < in_map.size()) in_map[scan] = true;
+  }
+  const ScanInserter inserter(slam.sensor_model);
+  MatchableMap map(slam.grid, slam.distance_field);
+  for_each_scan(open, input, [&](std::size_t index, const LaserScan& scan) {
+    if (in_map[index]) map.insert(scan, input.trajectory[index].pose, slam.range_data, inserter);
+  });
+  return map;
+}
+
 void RefinementOptions::validate() const {
   require_in_range(passes, 1, 20, "passes");
   require_positive(matching_information_scale, "matching_information_scale");
@@ -57,13 +71,8 @@ RefinementResult refine_trajectory(const SourceOpener& open, const RefinementInp
   options.validate();
   const std::size_t n = input.trajectory.size();
   const ScanMatcher matcher(slam.matcher);
-  const ScanInserter inserter(slam.sensor_model);
   tbb::task_arena arena(slam.threads == 0 ? tbb::task_arena::automatic
                                           : static_cast<int>(slam.threads));
-  std::vector<bool> in_map(n, false);
-  for (const std::size_t scan : input.map_scans) {
-    if (scan < n) in_map[scan] = true;
-  }
   RefinementResult result;
   result.trajectory = input.trajectory;
   DistanceField field = final_field;
@@ -125,20 +134,11 @@ RefinementResult refine_trajectory(const SourceOpener& open, const RefinementInp
     ++result.passes;
 
     // The map again, from the map scans at their refined poses.
-    OccupancyGrid grid(slam.grid);
-    DistanceField rebuilt(slam.grid.resolution_m, slam.distance_field);
-    for_each_scan(open, input, [&](std::size_t index, const LaserScan& scan) {
-      if (!in_map[index]) return;
-      const Pose2 laser_pose = result.trajectory[index].pose * scan.laser_offset;
-      const RangeData data = make_range_data(scan, laser_pose, slam.range_data);
-      const InsertionChanges changes =
-          inserter.insert_tracking(data, grid, rebuilt.occupied_value(), rebuilt.free_value());
-      std::vector<float> normals = hit_normal_angles(scan, slam.range_data);
-      for (float& angle : normals) angle = static_cast<float>(angle + laser_pose.theta());
-      rebuilt.update(changes, data.hits, normals);
-    });
-    result.grid = std::move(grid);
-    field = std::move(rebuilt);
+    RefinementInput refined = input;
+    refined.trajectory = result.trajectory;
+    MatchableMap rebuilt = build_map_at(open, refined, slam);
+    result.grid = std::move(rebuilt.grid);
+    field = std::move(rebuilt.field);
     if (progress)
       progress(
           {static_cast<std::size_t>(pass + 1), static_cast<std::size_t>(options.passes), -1.0});

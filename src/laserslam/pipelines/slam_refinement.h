@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "laserslam/common/progress.h"
+#include "laserslam/matching/matchable_map.h"
 #include "laserslam/pipelines/scan_stream.h"
 #include "laserslam/slam/rbpf.h"
 
@@ -62,6 +63,11 @@ struct RefinementResult {
   double chi_squared_after = 0.0;
   int passes = 0;
 };
+
+// The map of input.map_scans at their poses in input.trajectory, with its distance field (the
+// log is read again). Throws InputError when the log yields other scans than the input's.
+MatchableMap build_map_at(const SourceOpener& open, const RefinementInput& input,
+                          const RbpfOptions& slam);
 
 // Throws InputError when a pass over the log yields other scans than the filter saw.
 RefinementResult refine_trajectory(const SourceOpener& open, const RefinementInput& input,

@@ -2,6 +2,7 @@
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -54,78 +55,222 @@ Eigen::Vector3d absolute_error(const Pose2& x, const Pose2& z) {
   return e;
 }
 
+Pose2 moved(const Pose2& pose, const Eigen::Vector3d& step) {
+  return {pose.x() + step.x(), pose.y() + step.y(), pose.theta() + step.z()};
+}
+
 }  // namespace
+
+double RobustKernel::cost(double s) const {
+  const double k2 = scale * scale;
+  switch (loss) {
+    case RobustLoss::kNone:
+      return s;
+    case RobustLoss::kHuber:
+      return s <= k2 ? s : 2.0 * scale * std::sqrt(s) - k2;
+    case RobustLoss::kCauchy:
+      return k2 * std::log1p(s / k2);
+    case RobustLoss::kDcs:
+      // ∫ weight: s up to Φ, then 3Φ − 4Φ² / (Φ + s) (continuous, bounded by 3Φ).
+      return s <= k2 ? s : 3.0 * k2 - 4.0 * k2 * k2 / (k2 + s);
+  }
+  return s;
+}
+
+double RobustKernel::weight(double s) const {
+  const double k2 = scale * scale;
+  switch (loss) {
+    case RobustLoss::kNone:
+      return 1.0;
+    case RobustLoss::kHuber:
+      return s <= k2 ? 1.0 : scale / std::sqrt(s);
+    case RobustLoss::kCauchy:
+      return 1.0 / (1.0 + s / k2);
+    case RobustLoss::kDcs: {
+      const double switch_value = std::min(1.0, 2.0 * k2 / (k2 + s));
+      return switch_value * switch_value;
+    }
+  }
+  return 1.0;
+}
 
 std::size_t PoseGraph::add_node(const Pose2& initial) {
   poses_.push_back(initial);
+  fixed_.push_back(false);
   return poses_.size() - 1;
 }
 
-void PoseGraph::add_relative(std::size_t from, std::size_t to, const Pose2& measurement,
-                             const Eigen::Matrix3d& information) {
-  relatives_.push_back({from, to, measurement, information});
+void PoseGraph::set_fixed(std::size_t node, bool fixed) { fixed_[node] = fixed; }
+
+std::size_t PoseGraph::add_relative(std::size_t from, std::size_t to, const Pose2& measurement,
+                                    const Eigen::Matrix3d& information,
+                                    const RobustKernel& kernel) {
+  constraints_.push_back({from, to, false, measurement, information, kernel});
+  return constraints_.size() - 1;
 }
 
-void PoseGraph::add_absolute(std::size_t node, const Pose2& measurement,
-                             const Eigen::Matrix3d& information) {
-  absolutes_.push_back({node, measurement, information});
+std::size_t PoseGraph::add_absolute(std::size_t node, const Pose2& measurement,
+                                    const Eigen::Matrix3d& information,
+                                    const RobustKernel& kernel) {
+  constraints_.push_back({node, node, true, measurement, information, kernel});
+  return constraints_.size() - 1;
+}
+
+Eigen::Vector3d PoseGraph::error(const Constraint& c) const {
+  return c.absolute ? absolute_error(poses_[c.from], c.measurement)
+                    : relative_terms(poses_[c.from], poses_[c.to], c.measurement).error;
+}
+
+double PoseGraph::constraint_squared_error(std::size_t index) const {
+  const Constraint& c = constraints_[index];
+  const Eigen::Vector3d e = error(c);
+  return e.dot(c.information * e);
+}
+
+double PoseGraph::constraint_weight(std::size_t index) const {
+  return constraints_[index].kernel.weight(constraint_squared_error(index));
 }
 
 double PoseGraph::chi_squared() const {
   double chi2 = 0.0;
-  for (const Relative& r : relatives_) {
-    const Eigen::Vector3d e = relative_terms(poses_[r.from], poses_[r.to], r.measurement).error;
-    chi2 += e.dot(r.information * e);
-  }
-  for (const Absolute& a : absolutes_) {
-    const Eigen::Vector3d e = absolute_error(poses_[a.node], a.measurement);
-    chi2 += e.dot(a.information * e);
-  }
+  for (std::size_t i = 0; i < constraints_.size(); ++i) chi2 += constraint_squared_error(i);
   return chi2;
+}
+
+double PoseGraph::cost() const {
+  double total = 0.0;
+  for (std::size_t i = 0; i < constraints_.size(); ++i) {
+    total += constraints_[i].kernel.cost(constraint_squared_error(i));
+  }
+  return total;
+}
+
+// The normal equations H Δ = −b of the reweighted problem at the current poses.
+struct PoseGraph::Linearization {
+  std::vector<Eigen::Triplet<double>> triplets;
+  Eigen::VectorXd gradient;  // b
+  double cost = 0.0;
+};
+
+PoseGraph::Linearization PoseGraph::linearize() const {
+  Linearization lin;
+  lin.triplets.reserve(36 * constraints_.size() + 3 * poses_.size());
+  lin.gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(3 * poses_.size()));
+  const auto add_block = [&](std::size_t row, std::size_t column, const Eigen::Matrix3d& block) {
+    if (fixed_[row] || fixed_[column]) return;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) {
+        lin.triplets.emplace_back(static_cast<Eigen::Index>(3 * row) + r,
+                                  static_cast<Eigen::Index>(3 * column) + c, block(r, c));
+      }
+    }
+  };
+  const auto add_gradient = [&](std::size_t node, const Eigen::Vector3d& g) {
+    if (!fixed_[node]) lin.gradient.segment<3>(static_cast<Eigen::Index>(3 * node)) += g;
+  };
+  for (const Constraint& c : constraints_) {
+    Eigen::Matrix3d a;
+    Eigen::Matrix3d b = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d e;
+    if (c.absolute) {
+      e = absolute_error(poses_[c.from], c.measurement);
+      a = Eigen::Matrix3d::Identity();
+      a.topLeftCorner<2, 2>() = rotation(c.measurement.theta()).transpose();
+    } else {
+      const RelativeTerms t = relative_terms(poses_[c.from], poses_[c.to], c.measurement);
+      e = t.error;
+      a = t.a;
+      b = t.b;
+    }
+    const double s = e.dot(c.information * e);
+    lin.cost += c.kernel.cost(s);
+    const Eigen::Matrix3d omega = c.kernel.weight(s) * c.information;
+    add_block(c.from, c.from, a.transpose() * omega * a);
+    add_gradient(c.from, a.transpose() * omega * e);
+    if (c.absolute) continue;
+    add_block(c.from, c.to, a.transpose() * omega * b);
+    add_block(c.to, c.from, b.transpose() * omega * a);
+    add_block(c.to, c.to, b.transpose() * omega * b);
+    add_gradient(c.to, b.transpose() * omega * e);
+  }
+  // Fixed nodes keep an identity block (and a zero gradient), so that their step is zero.
+  for (std::size_t i = 0; i < poses_.size(); ++i) {
+    if (!fixed_[i]) continue;
+    for (int k = 0; k < 3; ++k) {
+      const auto index = static_cast<Eigen::Index>(3 * i) + k;
+      lin.triplets.emplace_back(index, index, 1.0);
+    }
+  }
+  return lin;
+}
+
+PoseGraphSolveSummary PoseGraph::solve(const PoseGraphSolveOptions& options) {
+  PoseGraphSolveSummary summary;
+  const auto n = static_cast<Eigen::Index>(3 * poses_.size());
+  summary.cost_before = summary.cost_after = cost();
+  if (n == 0) return summary;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  bool analysed = false;
+  double damping = -1.0;  // relative λ; set from the first system's diagonal
+  for (; summary.iterations < options.max_iterations; ++summary.iterations) {
+    const Linearization lin = linearize();
+    Eigen::SparseMatrix<double> h(n, n);
+    h.setFromTriplets(lin.triplets.begin(), lin.triplets.end());
+    const Eigen::VectorXd diagonal = h.diagonal();
+    if (damping < 0.0) damping = options.initial_damping * diagonal.maxCoeff();
+    bool improved = false;
+    // Levenberg-Marquardt: raise λ until the step lowers the robust cost (at most 10 times).
+    for (int attempt = 0; attempt < 10 && !improved; ++attempt) {
+      Eigen::SparseMatrix<double> damped = h;
+      for (Eigen::Index i = 0; i < n; ++i) damped.coeffRef(i, i) += damping;
+      if (!analysed) {
+        solver.analyzePattern(damped);
+        analysed = true;
+      }
+      solver.factorize(damped);
+      if (solver.info() != Eigen::Success) throw std::runtime_error("pose graph: singular system");
+      const Eigen::VectorXd step = solver.solve(-lin.gradient);
+      const std::vector<Pose2> before = poses_;
+      double largest = 0.0;
+      for (std::size_t i = 0; i < poses_.size(); ++i) {
+        const Eigen::Vector3d d = step.segment<3>(static_cast<Eigen::Index>(3 * i));
+        poses_[i] = moved(poses_[i], d);
+        largest = std::max(largest, d.cwiseAbs().maxCoeff());
+      }
+      const double new_cost = cost();
+      if (new_cost <= lin.cost || largest < options.step_tolerance) {
+        improved = true;
+        damping = std::max(damping / 3.0, 1e-12);
+        summary.cost_after = new_cost;
+        if (largest < options.step_tolerance) {
+          ++summary.iterations;
+          return summary;
+        }
+      } else {
+        poses_ = before;
+        damping *= 10.0;
+      }
+    }
+    if (!improved) break;
+  }
+  summary.cost_after = cost();
+  return summary;
 }
 
 int PoseGraph::optimize(int iterations) {
   const auto n = static_cast<Eigen::Index>(3 * poses_.size());
   int done = 0;
   for (; done < iterations; ++done) {
-    std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(36 * relatives_.size() + 9 * absolutes_.size());
-    Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
-    const auto add_block = [&](std::size_t row, std::size_t column, const Eigen::Matrix3d& block) {
-      for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c) {
-          triplets.emplace_back(static_cast<Eigen::Index>(3 * row) + r,
-                                static_cast<Eigen::Index>(3 * column) + c, block(r, c));
-        }
-      }
-    };
-    for (const Relative& r : relatives_) {
-      const RelativeTerms t = relative_terms(poses_[r.from], poses_[r.to], r.measurement);
-      const Eigen::Matrix3d ao = t.a.transpose() * r.information;
-      const Eigen::Matrix3d bo = t.b.transpose() * r.information;
-      add_block(r.from, r.from, ao * t.a);
-      add_block(r.from, r.to, ao * t.b);
-      add_block(r.to, r.from, bo * t.a);
-      add_block(r.to, r.to, bo * t.b);
-      b.segment<3>(static_cast<Eigen::Index>(3 * r.from)) += ao * t.error;
-      b.segment<3>(static_cast<Eigen::Index>(3 * r.to)) += bo * t.error;
-    }
-    for (const Absolute& a : absolutes_) {
-      const Eigen::Vector3d e = absolute_error(poses_[a.node], a.measurement);
-      Eigen::Matrix3d j = Eigen::Matrix3d::Identity();
-      j.topLeftCorner<2, 2>() = rotation(a.measurement.theta()).transpose();
-      add_block(a.node, a.node, j.transpose() * a.information * j);
-      b.segment<3>(static_cast<Eigen::Index>(3 * a.node)) += j.transpose() * a.information * e;
-    }
+    const Linearization lin = linearize();
     Eigen::SparseMatrix<double> h(n, n);
-    h.setFromTriplets(triplets.begin(), triplets.end());
+    h.setFromTriplets(lin.triplets.begin(), lin.triplets.end());
     const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(h);
     if (solver.info() != Eigen::Success) throw std::runtime_error("pose graph: singular system");
-    const Eigen::VectorXd step = solver.solve(-b);
+    const Eigen::VectorXd step = solver.solve(-lin.gradient);
     double largest = 0.0;
     for (std::size_t i = 0; i < poses_.size(); ++i) {
       const Eigen::Vector3d d = step.segment<3>(static_cast<Eigen::Index>(3 * i));
-      poses_[i] = Pose2(poses_[i].x() + d.x(), poses_[i].y() + d.y(), poses_[i].theta() + d.z());
+      poses_[i] = moved(poses_[i], d);
       largest = std::max(largest, d.cwiseAbs().maxCoeff());
     }
     if (largest < 1e-6) {

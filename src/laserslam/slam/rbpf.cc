@@ -127,17 +127,6 @@ void Rbpf::insert(Particle& particle, const LaserScan& scan,
   particle.field.update(changes, data.hits, map_normals);
 }
 
-Pose2 Rbpf::constant_velocity_step(double timestamp_s) const {
-  // Repeat the last motion, scaled to this scan's time step when the clock is usable.
-  if (!tracked_before_) return Pose2();
-  const Pose2 step = Pose2::between(tracked_before_->pose, tracked_->pose);
-  const double previous_dt = tracked_->timestamp_s - tracked_before_->timestamp_s;
-  const double dt = timestamp_s - tracked_->timestamp_s;
-  if (!(previous_dt > 1e-6 && dt > 0.0)) return step;
-  const double ratio = std::min(dt / previous_dt, 3.0);
-  return {step.x() * ratio, step.y() * ratio, step.theta() * ratio};
-}
-
 std::vector<Eigen::Vector2d> Rbpf::matchable(const std::vector<Eigen::Vector2d>& points,
                                              const OccupancyGrid& grid, const Pose2& pose) const {
   if (!options_.match_observed_only) return points;
@@ -156,8 +145,7 @@ Pose2 Rbpf::track(const LaserScan& scan, const std::vector<Eigen::Vector2d>& poi
   const bool trusted = match.valid && match.score >= options_.proposal.min_match_score;
   if (trusted) ++statistics_.tracked_scans;
   const Pose2 pose = trusted ? match.pose : predicted;
-  tracked_before_ = tracked_;
-  tracked_ = StampedPose2{scan.timestamp_s, pose};
+  tracked_.observe({scan.timestamp_s, pose});
   return pose;
 }
 
@@ -168,7 +156,7 @@ bool Rbpf::add_scan(const LaserScan& scan, const std::optional<Pose2>& odometry)
   if (particles_.empty()) {
     const Pose2 pose = start_.pose.value_or(with_odometry && odometry ? *odometry : Pose2());
     create_particles(pose);
-    tracked_ = StampedPose2{scan.timestamp_s, pose};
+    tracked_.observe({scan.timestamp_s, pose});
     if (!start_.grid) {
       // A fresh map: the first scan is the map. Inserted once and shared by every particle.
       policy_.should_update(Pose2(), scan.timestamp_s);
@@ -190,8 +178,8 @@ bool Rbpf::add_scan(const LaserScan& scan, const std::optional<Pose2>& odometry)
   // Predict from odometry (or constant velocity), then track against the best map.
   const Pose2 reading_odometry = with_odometry ? odometry.value_or(*last_odometry_) : Pose2();
   const Pose2 step = with_odometry ? Pose2::between(*last_odometry_, reading_odometry)
-                                   : constant_velocity_step(scan.timestamp_s);
-  const Pose2 tracked = track(scan, points, tracked_->pose * step);
+                                   : tracked_.step(scan.timestamp_s);
+  const Pose2 tracked = track(scan, points, tracked_.last()->pose * step);
   // Without odometry the tracked poses are the odometry.
   const Pose2 reading = with_odometry ? reading_odometry : tracked;
   const Pose2 since_previous = Pose2::between(*last_odometry_, reading);
@@ -202,9 +190,7 @@ bool Rbpf::add_scan(const LaserScan& scan, const std::optional<Pose2>& odometry)
     update_odometry_ = reading;
     // Re-anchor tracking on the (new) best particle, whose map the next scans are matched
     // against; the previous tracked pose moves with it so that the velocity is kept.
-    const Pose2 shift = best().pose * tracked.inverse();
-    tracked_ = StampedPose2{scan.timestamp_s, best().pose};
-    if (tracked_before_) tracked_before_->pose = shift * tracked_before_->pose;
+    tracked_.reanchor(best().pose);
     if (!with_odometry) last_odometry_ = update_odometry_ = best().pose;
     scans_.push_back({scan.timestamp_s, statistics_.updates - 1, Pose2()});
     return true;

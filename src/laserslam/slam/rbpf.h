@@ -18,20 +18,12 @@
 #include "laserslam/matching/scan_points.h"
 #include "laserslam/sensors/laser_scan.h"
 #include "laserslam/slam/motion_model.h"
+#include "laserslam/slam/motion_source.h"
 #include "laserslam/slam/particle.h"
 #include "laserslam/slam/proposal.h"
 #include "laserslam/slam/update_policy.h"
 
 namespace laserslam {
-
-// Where the motion between scans comes from.
-enum class MotionSource {
-  kOdometry,  // wheel (or any) odometry poses given with each scan
-  kNone,      // none: a constant-velocity guess refined by matching each scan (helmet, handheld)
-};
-inline std::array<std::pair<MotionSource, std::string_view>, 2> enum_names(MotionSource) {
-  return {{{MotionSource::kOdometry, "odometry"}, {MotionSource::kNone, "none"}}};
-}
 
 struct RbpfOptions {
   std::size_t particles = 30;       // particles
@@ -168,7 +160,6 @@ class Rbpf {
   // match_observed_only is set (else `points` as they are).
   std::vector<Eigen::Vector2d> matchable(const std::vector<Eigen::Vector2d>& points,
                                          const OccupancyGrid& grid, const Pose2& pose) const;
-  Pose2 constant_velocity_step(double timestamp_s) const;
   template <typename Body>
   void for_each_particle(Body&& body);
 
@@ -187,8 +178,7 @@ class Rbpf {
   std::optional<Pose2> last_odometry_;    // of the previous scan
   std::optional<Pose2> update_odometry_;  // at the last update
   // The tracked poses of the last two scans (best particle's map frame) and their times.
-  std::optional<StampedPose2> tracked_;
-  std::optional<StampedPose2> tracked_before_;
+  ConstantVelocity tracked_;
 };
 
 }  // namespace laserslam
