@@ -1,5 +1,8 @@
 #include "laserslam/slam/graph/graph_constraints.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace laserslam {
 
 Eigen::Matrix3d information_in_body_frame(const Eigen::Matrix3d& map_frame_information,
@@ -32,25 +35,34 @@ GraphSolution solve_graph(const GraphPoses& initial,
     graph.add_relative(c.from, c.to, c.relative, c.information);
   }
   std::vector<std::size_t> redescending;
+  std::vector<RobustKernel> final_kernels;
   for (std::size_t i = 0; i < graph.constraint_count(); ++i) {
     const RobustLoss loss = graph.kernel(i).loss;
-    if (loss == RobustLoss::kCauchy || loss == RobustLoss::kDcs) redescending.push_back(i);
-  }
-  if (!redescending.empty()) {
-    std::vector<RobustKernel> final_kernels;
-    for (const std::size_t i : redescending) {
+    if (loss == RobustLoss::kCauchy || loss == RobustLoss::kDcs) {
+      redescending.push_back(i);
       final_kernels.push_back(graph.kernel(i));
-      graph.set_kernel(i, {RobustLoss::kHuber, graph.kernel(i).scale});
     }
-    const PoseGraphSolveSummary convex = graph.solve(options);
+  }
+  // The first scale makes every robust constraint an inlier (the largest error where the solve
+  // starts); each next one is a third of it, down to the configured scales.
+  double widest = 1.0;
+  for (std::size_t k = 0; k < redescending.size(); ++k) {
+    widest = std::max(widest, std::sqrt(graph.constraint_squared_error(redescending[k])) /
+                                  final_kernels[k].scale);
+  }
+  std::vector<double> schedule;
+  for (double factor = widest; factor > 1.0; factor /= 3.0) schedule.push_back(factor);
+  schedule.push_back(1.0);
+  for (std::size_t phase = 0; phase < schedule.size(); ++phase) {
     for (std::size_t k = 0; k < redescending.size(); ++k) {
-      graph.set_kernel(redescending[k], final_kernels[k]);
+      RobustKernel kernel = final_kernels[k];
+      kernel.scale *= schedule[phase];
+      graph.set_kernel(redescending[k], kernel);
     }
-    solution.summary = graph.solve(options);
-    solution.summary.cost_before = convex.cost_before;
-    solution.summary.iterations += convex.iterations;
-  } else {
-    solution.summary = graph.solve(options);
+    const PoseGraphSolveSummary summary = graph.solve(options);
+    if (phase == 0) solution.summary.cost_before = summary.cost_before;
+    solution.summary.iterations += summary.iterations;
+    solution.summary.cost_after = summary.cost_after;
   }
   solution.poses.nodes.assign(graph.poses().begin(), graph.poses().begin() + nodes);
   solution.poses.submaps.assign(graph.poses().begin() + nodes, graph.poses().end());

@@ -51,9 +51,11 @@ Eigen::Matrix3d information_in_body_frame(const Eigen::Matrix3d& map_frame_infor
 // Solves the graph from `initial` (node 0 held fixed: the gauge), the sparse pose-graph problem
 // of Hess et al. 2016, Sec. V (eq. 2, with the robust loss of each constraint). A redescending
 // loss (Cauchy, DCS) judges a closure by its error where the solve starts, where a true closure
-// that must pull the graph a long way looks as bad as a false one; so the graph is first solved
-// with the Huber loss of the same scale (convex: every closure pulls, none by more than its
-// scale allows), and the redescending loss then starts from there (graduated non-convexity).
+// that must pull the graph a long way looks as bad as a false one; so its scale starts wide
+// enough for every constraint to count and narrows by thirds to the configured one (graduated
+// non-convexity, Yang, Antonante, Tzoumas, Carlone 2020): the constraints that agree pull the
+// graph together first, and one the others contradict is left with a large error when the scale
+// narrows.
 GraphSolution solve_graph(const GraphPoses& initial,
                           const std::vector<SubmapConstraint>& submap_constraints,
                           const std::vector<NodeConstraint>& node_constraints,

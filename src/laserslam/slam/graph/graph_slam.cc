@@ -43,6 +43,7 @@ void GraphSlamOptions::validate() const {
   require_positive(intra_submap_information_scale, "intra_submap_information_scale");
   require_positive(intra_submap_floor_sigma_m, "intra_submap_floor_sigma_m");
   require_positive(intra_submap_floor_sigma_rad, "intra_submap_floor_sigma_rad");
+  require_positive(intra_submap_loss_scale, "intra_submap_loss_scale");
   validate_nested(odometry, "odometry");
   require_in_range(solve.max_iterations, 1, 1000, "solve_iterations");
   require_in_range(final_iterations, 1, 1000, "final_iterations");
@@ -92,6 +93,13 @@ class GraphSlam::Worker {
     std::vector<LoopClosureMatch> matches = search(job, result);
     const LoopClosureFilter::Estimate estimate{&job.poses.nodes, &job.poses.submaps, &job.path_m};
     for (const LoopClosureMatch& match : filter_.filter(matches, estimate)) {
+      if (std::getenv("LASERSLAM_DEBUG") != nullptr) {  // DEBUG
+        const Pose2 m = job.poses.submaps[match.submap] * match.relative;
+        const Pose2 est = job.poses.nodes[match.node];
+        std::fprintf(stderr, "TAKEN node %zu submap %zu scores %.3f %.3f corr %.3f %.3f\n",
+                     match.node, match.submap, match.search_score, match.match_score,
+                     (m.translation() - est.translation()).norm(), m.theta() - est.theta());
+      }
       SubmapConstraint constraint;
       constraint.submap = match.submap;
       constraint.node = match.node;
@@ -259,6 +267,7 @@ void GraphSlam::add_submaps(const LocalNode& node) {
     constraint.node = node.index;
     constraint.relative = Pose2::between(submap->local_pose(), node.local_pose);
     constraint.information = matched + floor;
+    constraint.kernel = {options_.intra_submap_loss, options_.intra_submap_loss_scale};
     submap_constraints_.push_back(constraint);
   }
 }
@@ -359,6 +368,15 @@ void GraphSlam::finish() {
   unsearched_.clear();
   job.iterations = options_.final_iterations;
   apply(worker_->run(job));
+  if (std::getenv("LASERSLAM_DEBUG") != nullptr) {  // DEBUG
+    for (const auto& c : closures_) {
+      const Pose2 m = poses_.submaps[c.submap] * c.relative;
+      const Pose2 n = poses_.nodes[c.node];
+      std::fprintf(stderr, "FINAL node %zu submap %zu weight %.3f resid %.3f %.3f\n", c.node,
+                   c.submap, c.weight, (m.translation() - n.translation()).norm(),
+                   m.theta() - n.theta());
+    }
+  }
 }
 
 OccupancyGrid GraphSlam::build_map() const {

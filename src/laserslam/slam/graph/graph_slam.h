@@ -26,6 +26,10 @@ struct GraphSlamOptions {
   double intra_submap_information_scale = 0.1;
   double intra_submap_floor_sigma_m = 0.5;
   double intra_submap_floor_sigma_rad = 0.1;
+  // The front end can fail (a fast turn, a crowd): its constraints have a robust loss too, so
+  // that closures which agree with each other can break the chain where it went wrong.
+  RobustLoss intra_submap_loss = RobustLoss::kDcs;
+  double intra_submap_loss_scale = 5.0;
   // Odometry between consecutive nodes (the front end's motion without odometry), with this
   // noise: it carries the graph along directions the scans leave open (a corridor's axis).
   MotionModelOptions odometry{0.1, 0.1, 0.05, 0.1, 0.3, 0.01, 0.005};
@@ -41,6 +45,8 @@ struct GraphSlamOptions {
     v("intra_submap_information_scale", intra_submap_information_scale);
     v("intra_submap_floor_sigma_m", intra_submap_floor_sigma_m);
     v("intra_submap_floor_sigma_rad", intra_submap_floor_sigma_rad);
+    v("intra_submap_loss", intra_submap_loss);
+    v("intra_submap_loss_scale", intra_submap_loss_scale);
     v("odometry", odometry);
     v("solve_iterations", solve.max_iterations);
     v("final_iterations", final_iterations);
