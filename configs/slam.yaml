@@ -1,5 +1,6 @@
 # Options of `laserslam slam` with their defaults (docs/slam.md; GMapping's names in brackets).
 # Override one with --set key=value, e.g. --set slam.particles=50
+method: graph                         # graph: submaps + loop closure | filter: particle filter
 slam:
   particles: 30                       # [particles]
   resample_threshold: 0.5             # [resampleThreshold] resample when N_eff < this · N
@@ -56,7 +57,37 @@ slam:
     likelihood_gain: 0.2              # tempering of the scan likelihood [~ 1/ogain]
     lattice_spread: 1.732050808
     min_match_score: 0.1              # below: fall back to the classic proposal
-refinement:                           # pose-graph back end after the filter (no GMapping equivalent)
+local_slam:                           # the graph method's front end (scan-to-submap matching)
+  node_policy:
+    linear_update_m: 0.4              # a scan becomes a node after this much path
+    angular_update_rad: 0.2           # ... or turn
+  submaps:
+    nodes_per_submap: 30
+  min_match_score: 0.15
+back_end_enabled: true                # filter method: run the graph back end behind the filter
+back_end:                             # loop closure and the pose graph (docs/slam.md)
+  optimize_every_n_nodes: 25          # solved in the background every K nodes, and at the end
+  background: true
+  intra_submap_loss: dcs              # none | huber | cauchy | dcs
+  intra_submap_loss_scale: 5
+  threads: 0
+  loop_closure:
+    enabled: true
+    max_candidate_distance_m: 15      # submaps searched: a member node within this of the node
+    max_candidates_per_node: 3
+    local_window_nodes: 30            # the front end's own neighbourhood, not searched
+    linear_window_floor_m: 1          # search window: floor + share of the path since last tied
+    linear_window_per_m: 0.03
+    angular_window_floor_rad: 0.2
+    angular_window_per_m: 0.004
+    min_search_score: 0.35
+    min_match_score: 0.35
+    ambiguity_ratio: 0.9              # another pose scoring this close: ambiguous, dropped
+    corroborating_matches: 2          # a large correction needs this many others agreeing
+    information_scale: 0.1
+    loss: dcs                         # none | huber | cauchy | dcs
+    loss_scale: 3
+refinement:                           # scan-to-map refinement after the estimate (no GMapping equivalent)
   enabled: true
   passes: 2
   matching_information_scale: 0.1

@@ -6,6 +6,7 @@
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/log_source.h"
 #include "laserslam/pipelines/slam_job.h"
+#include "live_slam.h"
 
 namespace laserslam::cli {
 namespace {
@@ -22,6 +23,7 @@ struct SlamArguments {
   double range_max_m = 0.0;
   bool quiet = false;
   ConfigArguments config;
+  LiveArguments live;  // --sensor: a live scanner instead of --log
 };
 
 // Passes a source through and keeps its CARMEN statistics (bad lines) when it is done.
@@ -50,9 +52,10 @@ void add_slam_command(CLI::App& app) {
   auto arguments = std::make_shared<SlamArguments>();
   CLI::App* command = app.add_subcommand(
       "slam",
-      "SLAM from a log (graph with loop closure, or particle filter plus graph): "
-      "map.pgm/yaml/png, trajectory.tum, corrected.log, state.lss, neff.csv, metrics.json");
-  command->add_option("--log", arguments->log, "Laser log (CARMEN, plain or .gz)")->required();
+      "SLAM from a log or a live sensor (graph with loop closure, or particle filter plus "
+      "graph): map.pgm/yaml/png, trajectory.tum, corrected.log, state.lss, neff.csv, metrics.json");
+  command->add_option("--log", arguments->log, "Laser log (CARMEN, plain or .gz)");
+  arguments->live.add_to(*command);
   command->add_option("--out", arguments->out, "Output folder")->required();
   command->add_option("--resume", arguments->resume,
                       "Continue the map of an earlier run (its output folder, holding state.lss)");
@@ -84,6 +87,11 @@ void add_slam_command(CLI::App& app) {
     if (threads->count() > 0) options.slam.threads = options.back_end.threads = arguments->threads;
     if (arguments->no_odometry) options.slam.motion_source = MotionSource::kNone;
     options.validate();
+    if (arguments->live.enabled()) {
+      run_live_slam(arguments->live, options, arguments->out, arguments->quiet);
+      return;
+    }
+    if (arguments->log.empty()) throw ConfigError("--log", "required (or --sensor URI)");
     std::optional<SlamState> resume;
     if (!arguments->resume.empty()) {
       resume = read_slam_state(std::filesystem::path(arguments->resume) / "state.lss");

@@ -45,6 +45,7 @@ void run_back_end_behind_filter(const SourceOpener& open, const SlamEstimatorSet
                                 SlamEstimate& estimate) {
   const ScanMapOptions map = scan_map_options(*setup.slam);
   LocalSlam front_end(*setup.local_slam, map, setup.slam->motion_source);
+  if (setup.start.grid) front_end.resume({Pose2(), std::nullopt, &*setup.start.grid});
   estimate.graph = std::make_unique<GraphSlam>(*setup.back_end, map);
   const auto source = open();
   ScanStream stream(*source, estimate.laser,
@@ -110,6 +111,10 @@ SlamEstimate run_graph_estimate(const SourceOpener& open, const SlamEstimatorSet
   const bool with_odometry = setup.slam->motion_source == MotionSource::kOdometry;
   const ScanMapOptions map = scan_map_options(*setup.slam);
   LocalSlam front_end(*setup.local_slam, map, setup.slam->motion_source);
+  if (setup.start.pose) {
+    front_end.resume({*setup.start.pose, setup.start.odometry,
+                      setup.start.grid ? &*setup.start.grid : nullptr});
+  }
   SlamEstimate estimate;
   estimate.graph = std::make_unique<GraphSlam>(*setup.back_end, map);
   ScansOnNodes scans;

@@ -62,17 +62,25 @@ RbpfStart resume_start(const SlamJobOptions& options, const std::optional<SlamSt
   throw InputError(log, 0, "", "log holds no laser scans");
 }
 
-// The map of the estimate's map scans at their poses (with the distance field the refinement
-// matches against), or the best particle's when there was no back end.
-MatchableMap estimate_map(const SourceOpener& open, const SlamEstimate& estimate,
-                          const SlamJobOptions& options) {
-  if (!estimate.graph && estimate.filter_map) return *estimate.filter_map;
+// The estimate's scans as the map and the refinement read them; a resumed run's map lies under.
+RefinementInput refinement_input(const SlamEstimate& estimate, const SlamJobOptions& options,
+                                 const std::optional<SlamState>& resume) {
   RefinementInput input;
   input.trajectory = estimate.trajectory;
+  input.odometry = estimate.odometry;
   input.map_scans = estimate.map_scans;
   input.laser = estimate.laser;
   input.with_odometry = options.slam.motion_source == MotionSource::kOdometry;
-  return build_map_at(open, input, options.slam);
+  input.prior_map = resume ? &resume->grid : nullptr;
+  return input;
+}
+
+// The map of the estimate's map scans at their poses (with the distance field the refinement
+// matches against), or the best particle's when there was no back end.
+MatchableMap estimate_map(const SourceOpener& open, const SlamEstimate& estimate,
+                          const RefinementInput& input, const RbpfOptions& slam) {
+  if (!estimate.graph && estimate.filter_map) return *estimate.filter_map;
+  return build_map_at(open, input, slam);
 }
 
 void set_estimate_metrics(const SlamEstimate& estimate, const SlamJobOptions& options,
@@ -153,15 +161,10 @@ SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& optio
   result.scans = estimate.scans;
 
   Trajectory run = estimate.trajectory;
-  MatchableMap map = estimate_map(open, estimate, options);
+  const RefinementInput input = refinement_input(estimate, options, resume);
+  MatchableMap map = estimate_map(open, estimate, input, options.slam);
   RefinementResult refinement;
   if (options.refinement.enabled) {
-    RefinementInput input;
-    input.trajectory = estimate.trajectory;
-    input.odometry = estimate.odometry;
-    input.map_scans = estimate.map_scans;
-    input.laser = estimate.laser;
-    input.with_odometry = with_odometry;
     refinement = refine_trajectory(open, input, map.field, options.slam, options.refinement);
     if (refinement.passes > 0) {
       run = refinement.trajectory;

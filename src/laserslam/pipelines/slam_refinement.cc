@@ -46,7 +46,10 @@ MatchableMap build_map_at(const SourceOpener& open, const RefinementInput& input
     if (scan < in_map.size()) in_map[scan] = true;
   }
   const ScanInserter inserter(slam.sensor_model);
-  MatchableMap map(slam.grid, slam.distance_field);
+  MatchableMap map = input.prior_map != nullptr
+                         ? MatchableMap(*input.prior_map, DistanceField::from_grid(
+                                                              *input.prior_map, slam.distance_field))
+                         : MatchableMap(slam.grid, slam.distance_field);
   for_each_scan(open, input, [&](std::size_t index, const LaserScan& scan) {
     if (in_map[index]) map.insert(scan, input.trajectory[index].pose, slam.range_data, inserter);
   });

@@ -53,6 +53,7 @@ struct RefinementInput {
   std::vector<std::size_t> map_scans;  // the scans the map is built from (the filter's updates)
   std::string laser;
   bool with_odometry = true;
+  const OccupancyGrid* prior_map = nullptr;  // resuming: the earlier run's map, kept under this one
 };
 
 struct RefinementResult {

@@ -4,8 +4,6 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <chrono>
 #include <future>
 #include <list>
@@ -93,13 +91,6 @@ class GraphSlam::Worker {
     std::vector<LoopClosureMatch> matches = search(job, result);
     const LoopClosureFilter::Estimate estimate{&job.poses.nodes, &job.poses.submaps, &job.path_m};
     for (const LoopClosureMatch& match : filter_.filter(matches, estimate)) {
-      if (std::getenv("LASERSLAM_DEBUG") != nullptr) {  // DEBUG
-        const Pose2 m = job.poses.submaps[match.submap] * match.relative;
-        const Pose2 est = job.poses.nodes[match.node];
-        std::fprintf(stderr, "TAKEN node %zu submap %zu scores %.3f %.3f corr %.3f %.3f\n",
-                     match.node, match.submap, match.search_score, match.match_score,
-                     (m.translation() - est.translation()).norm(), m.theta() - est.theta());
-      }
       SubmapConstraint constraint;
       constraint.submap = match.submap;
       constraint.node = match.node;
@@ -207,22 +198,7 @@ class GraphSlam::Worker {
       });
     });
     std::vector<LoopClosureMatch> matches;
-    static const bool debug = std::getenv("LASERSLAM_DEBUG") != nullptr;  // DEBUG
-    for (std::size_t k = 0; k < found.size(); ++k) {
-      const auto& match = found[k];
-      if (debug) {
-        const Pose2 est = job.poses.nodes[todo[k].node];
-        if (match) {
-          const Pose2 m = job.poses.submaps[match->submap] * match->relative;
-          std::fprintf(stderr, "LC node %zu submap %zu win %.2f %.2f found %.3f %.3f corr %.3f %.3f\n",
-                       todo[k].node, todo[k].submap, todo[k].window.linear_m, todo[k].window.angular_rad,
-                       match->search_score, match->match_score,
-                       (m.translation() - est.translation()).norm(), m.theta() - est.theta());
-        } else {
-          std::fprintf(stderr, "LC node %zu submap %zu win %.2f %.2f none\n", todo[k].node,
-                       todo[k].submap, todo[k].window.linear_m, todo[k].window.angular_rad);
-        }
-      }
+    for (const auto& match : found) {
       if (match) matches.push_back(*match);
     }
     result.searches = todo.size();
@@ -368,15 +344,6 @@ void GraphSlam::finish() {
   unsearched_.clear();
   job.iterations = options_.final_iterations;
   apply(worker_->run(job));
-  if (std::getenv("LASERSLAM_DEBUG") != nullptr) {  // DEBUG
-    for (const auto& c : closures_) {
-      const Pose2 m = poses_.submaps[c.submap] * c.relative;
-      const Pose2 n = poses_.nodes[c.node];
-      std::fprintf(stderr, "FINAL node %zu submap %zu weight %.3f resid %.3f %.3f\n", c.node,
-                   c.submap, c.weight, (m.translation() - n.translation()).norm(),
-                   m.theta() - n.theta());
-    }
-  }
 }
 
 OccupancyGrid GraphSlam::build_map() const {

@@ -33,6 +33,12 @@ LocalSlam::LocalSlam(const LocalSlamOptions& options, const ScanMapOptions& map,
   options_.validate();
 }
 
+void LocalSlam::resume(const LocalStart& start) {
+  start_ = start;
+  start_->map = nullptr;
+  if (start.map != nullptr) submaps_.seed(*start.map);
+}
+
 SearchWindow LocalSlam::window_for(const Pose2& predicted_motion) const {
   if (motion_ == MotionSource::kNone) {
     return {options_.no_odometry_linear_window_m, options_.no_odometry_angular_window_rad};
@@ -52,8 +58,14 @@ LocalScan LocalSlam::add_scan(const LaserScan& scan, const std::optional<Pose2>&
   std::vector<Eigen::Vector2d> points = scan_points(scan, map_.points);
   LocalScan result;
   if (!last_pose_) {
-    // The first scan starts the local frame at its odometry pose (identity without odometry).
+    // The first scan starts the local frame at its odometry pose (identity without odometry),
+    // or continues where the resumed run ended.
     result.local_pose = with_odometry && odometry ? *odometry : Pose2();
+    if (start_) {
+      result.local_pose = with_odometry && odometry && start_->odometry
+                              ? start_->pose * Pose2::between(*start_->odometry, *odometry)
+                              : start_->pose;
+    }
   } else {
     const Pose2 motion = with_odometry
                              ? Pose2::between(*last_odometry_, odometry.value_or(*last_odometry_))

@@ -79,6 +79,13 @@ struct LocalNode {
   SubmapInsertion submaps;
 };
 
+// Where a resumed run starts: the earlier run's last pose, the odometry there, and its map.
+struct LocalStart {
+  Pose2 pose;
+  std::optional<Pose2> odometry;
+  const OccupancyGrid* map = nullptr;
+};
+
 struct LocalScan {
   Pose2 local_pose;
   bool matched = false;
@@ -93,6 +100,9 @@ struct LocalScan {
 class LocalSlam {
  public:
   LocalSlam(const LocalSlamOptions& options, const ScanMapOptions& map, MotionSource motion);
+  // Continues an earlier run: the first scan is placed by the motion since `start.odometry`
+  // (or at `start.pose`), and the first submap holds the earlier map. Call before any scan.
+  void resume(const LocalStart& start);
 
   LocalScan add_scan(const LaserScan& scan, const std::optional<Pose2>& odometry);
   // A scan whose pose another estimator found (the particle filter's path, behind which the
@@ -118,6 +128,7 @@ class LocalSlam {
   ActiveSubmaps submaps_;
   UpdatePolicy node_policy_;
   std::optional<Pose2> last_pose_;
+  std::optional<LocalStart> start_;
   std::optional<Pose2> last_odometry_;
   ConstantVelocity velocity_;
   std::size_t nodes_ = 0;

@@ -8,6 +8,9 @@ Submap::Submap(std::size_t id, const Pose2& local_pose, const GridOptions& grid,
                const DistanceFieldOptions& field)
     : id_(id), local_pose_(local_pose), map_(grid, field) {}
 
+Submap::Submap(std::size_t id, const Pose2& local_pose, MatchableMap initial)
+    : id_(id), local_pose_(local_pose), map_(std::move(initial)) {}
+
 void Submap::insert(std::size_t node, const LaserScan& scan, const Pose2& local_base_pose,
                     const RangeDataOptions& range, const ScanInserter& inserter) {
   map_.insert(scan, local_base_pose, range, inserter);
@@ -29,7 +32,12 @@ SubmapInsertion ActiveSubmaps::insert(std::size_t node, const LaserScan& scan,
                                       const Pose2& local_base_pose) {
   // A new submap when there is none yet, or when the newest is half full.
   if (active_.empty() || active_.back()->nodes().size() >= options_.nodes_per_submap / 2) {
-    active_.push_back(std::make_shared<Submap>(next_id_++, local_base_pose, grid_, field_));
+    if (prior_) {
+      active_.push_back(std::make_shared<Submap>(next_id_++, local_base_pose, std::move(*prior_)));
+      prior_.reset();
+    } else {
+      active_.push_back(std::make_shared<Submap>(next_id_++, local_base_pose, grid_, field_));
+    }
   }
   SubmapInsertion insertion;
   for (const auto& submap : active_) {
@@ -42,6 +50,10 @@ SubmapInsertion ActiveSubmaps::insert(std::size_t node, const LaserScan& scan,
     active_.erase(active_.begin());
   }
   return insertion;
+}
+
+void ActiveSubmaps::seed(const OccupancyGrid& prior) {
+  if (next_id_ == 0) prior_.emplace(prior, DistanceField::from_grid(prior, field_));
 }
 
 }  // namespace laserslam

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "laserslam/geometry/pose2.h"
@@ -17,6 +18,8 @@ class Submap {
  public:
   Submap(std::size_t id, const Pose2& local_pose, const GridOptions& grid,
          const DistanceFieldOptions& field);
+  // A submap that starts from a map already made (an earlier run's, when resuming).
+  Submap(std::size_t id, const Pose2& local_pose, MatchableMap initial);
 
   std::size_t id() const { return id_; }
   // The submap's origin in the local frame: the local pose of its first node.
@@ -73,6 +76,9 @@ class ActiveSubmaps {
     return active_.empty() ? nullptr : active_.front().get();
   }
   SubmapInsertion insert(std::size_t node, const LaserScan& scan, const Pose2& local_base_pose);
+  // The first submap starts from `prior` (in the local frame) instead of an empty map, so that
+  // a resumed run matches its first scans against the earlier run's map and keeps it.
+  void seed(const OccupancyGrid& prior);
   std::size_t submaps_started() const { return next_id_; }
 
  private:
@@ -82,6 +88,7 @@ class ActiveSubmaps {
   RangeDataOptions range_;
   ScanInserter inserter_;
   std::vector<std::shared_ptr<Submap>> active_;  // oldest first, at most two
+  std::optional<MatchableMap> prior_;
   std::size_t next_id_ = 0;
 };
 
