@@ -46,6 +46,42 @@ class StatisticsKeeper : public MeasurementSource {
   std::shared_ptr<CarmenStatistics> out_;
 };
 
+// `slam --log`: the job on a log file, then every output.
+void run_slam_on_log(const SlamArguments& arguments, const SlamJobOptions& options) {
+  if (arguments.log.empty()) throw ConfigError("--log", "required (or --sensor URI)");
+  std::optional<SlamState> resume;
+  if (!arguments.resume.empty()) {
+    resume = read_slam_state(std::filesystem::path(arguments.resume) / "state.lss");
+  }
+  LogSourceOptions log_options;
+  log_options.carmen.skip_bad_lines = arguments.skip_bad_lines;
+  log_options.carmen.range_max_override_m = arguments.range_max_m;
+  // The log is read once by the filter and again by the back end and for corrected.log.
+  const std::string log = arguments.log;
+  auto bad_lines = std::make_shared<CarmenStatistics>();
+  const SourceOpener open = [log, log_options,
+                             bad_lines]() -> std::unique_ptr<MeasurementSource> {
+    return std::make_unique<StatisticsKeeper>(open_log(log, log_options), bad_lines);
+  };
+  open();  // fails early on a missing or unreadable log
+  const OutputDirectory output_directory(arguments.out);
+  ProgressReporter progress("slam", "scans", !arguments.quiet);
+  SlamJobResult result = run_slam_job(open, options, resume, progress.callback());
+  progress.finish();
+  result.metrics.set("peak_rss_mib", static_cast<double>(peak_rss_kib()) / 1024.0);
+  result.metrics.set("bad_lines", bad_lines->bad_lines);
+  if (bad_lines->bad_lines > 0) {
+    std::fprintf(stderr, "laserslam: warning: skipped %zu bad lines, first: %s\n",
+                 bad_lines->bad_lines, bad_lines->first_bad_line_errors.front().c_str());
+  }
+  write_slam_job_outputs(arguments.out, result, options, open);
+  if (!arguments.quiet) {
+    std::printf("%zu scans, %zu graph nodes, %zu loop closures, %.1f s; outputs in %s\n",
+                result.scans, result.graph.nodes, result.graph.closures_taken,
+                result.metrics.number("wall_time_s"), arguments.out.c_str());
+  }
+}
+
 }  // namespace
 
 void add_slam_command(CLI::App& app) {
@@ -91,38 +127,7 @@ void add_slam_command(CLI::App& app) {
       run_live_slam(arguments->live, options, arguments->out, arguments->quiet);
       return;
     }
-    if (arguments->log.empty()) throw ConfigError("--log", "required (or --sensor URI)");
-    std::optional<SlamState> resume;
-    if (!arguments->resume.empty()) {
-      resume = read_slam_state(std::filesystem::path(arguments->resume) / "state.lss");
-    }
-    LogSourceOptions log_options;
-    log_options.carmen.skip_bad_lines = arguments->skip_bad_lines;
-    log_options.carmen.range_max_override_m = arguments->range_max_m;
-    // The log is read once by the filter and again by the back end and for corrected.log.
-    const std::string log = arguments->log;
-    auto bad_lines = std::make_shared<CarmenStatistics>();
-    const SourceOpener open = [log, log_options,
-                               bad_lines]() -> std::unique_ptr<MeasurementSource> {
-      return std::make_unique<StatisticsKeeper>(open_log(log, log_options), bad_lines);
-    };
-    open();  // fails early on a missing or unreadable log
-    const OutputDirectory output_directory(arguments->out);
-    ProgressReporter progress("slam", "scans", !arguments->quiet);
-    SlamJobResult result = run_slam_job(open, options, resume, progress.callback());
-    progress.finish();
-    result.metrics.set("peak_rss_mib", static_cast<double>(peak_rss_kib()) / 1024.0);
-    result.metrics.set("bad_lines", bad_lines->bad_lines);
-    if (bad_lines->bad_lines > 0) {
-      std::fprintf(stderr, "laserslam: warning: skipped %zu bad lines, first: %s\n",
-                   bad_lines->bad_lines, bad_lines->first_bad_line_errors.front().c_str());
-    }
-    write_slam_job_outputs(arguments->out, result, options, open);
-    if (!arguments->quiet) {
-      std::printf("%zu scans, %zu graph nodes, %zu loop closures, %.1f s; outputs in %s\n",
-                  result.scans, result.graph.nodes, result.graph.closures_taken,
-                  result.metrics.number("wall_time_s"), arguments->out.c_str());
-    }
+    run_slam_on_log(*arguments, options);
   });
 }
 

@@ -128,6 +128,50 @@ void set_estimate_metrics(const SlamEstimate& estimate, const SlamJobOptions& op
   metrics.set("other_laser_scans", estimate.other_laser_scans);
 }
 
+// The estimate's trajectory and map, after the scan-to-map refinement when it is enabled.
+struct FinalRun {
+  Trajectory trajectory;
+  OccupancyGrid grid;
+  RefinementResult refinement;
+};
+
+FinalRun finish_estimate(const SourceOpener& open, const SlamEstimate& estimate,
+                         const SlamJobOptions& options, const std::optional<SlamState>& resume) {
+  const RefinementInput input = refinement_input(estimate, options, resume);
+  MatchableMap map = estimate_map(open, estimate, input, options.slam);
+  FinalRun run;
+  run.trajectory = estimate.trajectory;
+  run.grid = std::move(map.grid);
+  if (!options.refinement.enabled) return run;
+  run.refinement = refine_trajectory(open, input, map.field, options.slam, options.refinement);
+  if (run.refinement.passes > 0) {
+    run.trajectory = run.refinement.trajectory;
+    run.grid = std::move(run.refinement.grid);
+  }
+  return run;
+}
+
+// What a later --resume continues from: the map, the last pose and odometry, the whole path.
+SlamState make_state(FinalRun run, const SlamEstimate& estimate, const SlamJobOptions& options,
+                     const std::optional<SlamState>& resume, const Trajectory& whole) {
+  SlamState state;
+  state.grid = std::move(run.grid);
+  state.pose = run.trajectory.back().pose;
+  if (options.slam.motion_source == MotionSource::kOdometry) {
+    state.odometry = estimate.last_odometry;
+  }
+  state.motion_source = motion_source_name(options.slam.motion_source);
+  state.laser_sensor = estimate.laser;
+  state.scans = (resume ? resume->scans : 0) + estimate.scans;
+  state.updates = (resume ? resume->updates : 0) + estimate.map_scans.size();
+  state.trajectory = whole;
+  return state;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
 
 SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& options,
@@ -135,7 +179,6 @@ SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& optio
                            const ProgressCallback& progress) {
   options.validate();
   const auto start_time = std::chrono::steady_clock::now();
-  const bool with_odometry = options.slam.motion_source == MotionSource::kOdometry;
   SlamEstimatorSetup setup{&options.slam,
                            &options.local_slam,
                            &options.back_end,
@@ -148,8 +191,7 @@ SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& optio
                               ? run_graph_estimate(open, setup)
                               : run_filter_estimate(open, std::move(setup));
   if (estimate.scans == 0) fail_without_scans(estimate, open()->name(), resume.has_value());
-  const double estimate_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  const double estimate_s = seconds_since(start_time);
   SlamJobResult result;
   if (estimate.filter) result.statistics = *estimate.filter;
   if (estimate.graph) {
@@ -159,33 +201,13 @@ SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& optio
   result.filter_trajectory = estimate.front_end;
   result.odometry = estimate.odometry;
   result.scans = estimate.scans;
-
-  Trajectory run = estimate.trajectory;
-  const RefinementInput input = refinement_input(estimate, options, resume);
-  MatchableMap map = estimate_map(open, estimate, input, options.slam);
-  RefinementResult refinement;
-  if (options.refinement.enabled) {
-    refinement = refine_trajectory(open, input, map.field, options.slam, options.refinement);
-    if (refinement.passes > 0) {
-      run = refinement.trajectory;
-      map.grid = std::move(refinement.grid);
-    }
-  }
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
-
+  FinalRun run = finish_estimate(open, estimate, options, resume);
+  const double wall_s = seconds_since(start_time);
   if (resume) result.trajectory = resume->trajectory;
-  result.trajectory.insert(result.trajectory.end(), run.begin(), run.end());
-  SlamState& state = result.state;
-  state.grid = std::move(map.grid);
-  state.pose = run.back().pose;
-  state.odometry = estimate.last_odometry;
-  if (!with_odometry) state.odometry.reset();
-  state.motion_source = motion_source_name(options.slam.motion_source);
-  state.laser_sensor = estimate.laser;
-  state.scans = (resume ? resume->scans : 0) + estimate.scans;
-  state.updates = (resume ? resume->updates : 0) + estimate.map_scans.size();
-  state.trajectory = result.trajectory;
+  result.trajectory.insert(result.trajectory.end(), run.trajectory.begin(), run.trajectory.end());
+  const RefinementResult refinement = run.refinement;
+  const double run_length_m = path_length_m(run.trajectory);
+  result.state = make_state(std::move(run), estimate, options, resume, result.trajectory);
 
   Metrics& metrics = result.metrics;
   set_estimate_metrics(estimate, options, metrics);
@@ -198,12 +220,11 @@ SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& optio
   metrics.set("refinement_chi2_after", refinement.chi_squared_after);
   metrics.set("filter_time_s", estimate_s);
   metrics.set("wall_time_s", wall_s);
-  metrics.set("scans_per_second",
-              static_cast<double>(estimate.scans) / std::max(wall_s, 1e-9));
-  metrics.set("trajectory_length_m", path_length_m(run));
+  metrics.set("scans_per_second", static_cast<double>(estimate.scans) / std::max(wall_s, 1e-9));
+  metrics.set("trajectory_length_m", run_length_m);
   metrics.set("odometry_length_m", path_length_m(result.odometry));
   metrics.set("resolution_m", options.slam.grid.resolution_m);
-  metrics.set("map_tiles", state.grid.allocated_tile_count());
+  metrics.set("map_tiles", result.state.grid.allocated_tile_count());
   return result;
 }
 

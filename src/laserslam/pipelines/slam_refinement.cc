@@ -67,44 +67,71 @@ void RefinementOptions::validate() const {
   require_positive(rotation_sigma_floor_rad, "rotation_sigma_floor_rad");
 }
 
+namespace {
+
+// Every scan matched against `field` from its pose, in parallel in batches (the scans are
+// re-read from the log, not kept).
+std::vector<ScanMatchConstraint> match_scans(const SourceOpener& open, const RefinementInput& input,
+                                             const Trajectory& trajectory,
+                                             const DistanceField& field, const RbpfOptions& slam,
+                                             const RefinementOptions& options,
+                                             tbb::task_arena& arena) {
+  const ScanMatcher matcher(slam.matcher);
+  std::vector<ScanMatchConstraint> constraints(trajectory.size());
+  std::vector<LaserScan> batch;
+  std::vector<std::size_t> batch_index;
+  const auto flush = [&] {
+    arena.execute([&] {
+      tbb::parallel_for(std::size_t{0}, batch.size(), [&](std::size_t k) {
+        const std::size_t i = batch_index[k];
+        const auto points = scan_points(batch[k], slam.points);
+        const ScanMatch match = matcher.match(field, points, trajectory[i].pose);
+        if (!match.valid || match.score < options.min_match_score) return;
+        constraints[i] = {true, match.pose,
+                          options.matching_information_scale * match.constrained_information};
+      });
+    });
+    batch.clear();
+    batch_index.clear();
+  };
+  for_each_scan(open, input, [&](std::size_t index, const LaserScan& scan) {
+    batch.push_back(scan);
+    batch_index.push_back(index);
+    if (batch.size() == 256) flush();
+  });
+  flush();
+  return constraints;
+}
+
+// The information of a motion between consecutive scans: a floor plus shares of its length
+// and turn, as odometry errs.
+Eigen::Matrix3d motion_information(const Pose2& motion, const RefinementOptions& options) {
+  const double distance = motion.translation().norm();
+  const double turn = std::abs(motion.theta());
+  const double st2 = std::pow(options.translation_sigma_floor_m, 2) +
+                     std::pow(options.translation_sigma_per_m * distance, 2);
+  const double sr2 = std::pow(options.rotation_sigma_floor_rad, 2) +
+                     std::pow(options.rotation_sigma_per_rad * turn, 2) +
+                     std::pow(options.rotation_sigma_per_m * distance, 2);
+  return Eigen::Vector3d(1.0 / st2, 1.0 / st2, 1.0 / sr2).asDiagonal();
+}
+
+}  // namespace
+
 RefinementResult refine_trajectory(const SourceOpener& open, const RefinementInput& input,
                                    const DistanceField& final_field, const RbpfOptions& slam,
                                    const RefinementOptions& options,
                                    const ProgressCallback& progress) {
   options.validate();
   const std::size_t n = input.trajectory.size();
-  const ScanMatcher matcher(slam.matcher);
   tbb::task_arena arena(slam.threads == 0 ? tbb::task_arena::automatic
                                           : static_cast<int>(slam.threads));
   RefinementResult result;
   result.trajectory = input.trajectory;
   DistanceField field = final_field;
   for (int pass = 0; pass < options.passes; ++pass) {
-    // Scan-to-map constraints, matched in parallel in batches (the scans are re-read, not kept).
-    std::vector<ScanMatchConstraint> constraints(n);
-    std::vector<LaserScan> batch;
-    std::vector<std::size_t> batch_index;
-    const auto flush = [&] {
-      arena.execute([&] {
-        tbb::parallel_for(std::size_t{0}, batch.size(), [&](std::size_t k) {
-          const std::size_t i = batch_index[k];
-          const auto points = scan_points(batch[k], slam.points);
-          const ScanMatch match = matcher.match(field, points, result.trajectory[i].pose);
-          if (!match.valid || match.score < options.min_match_score) return;
-          constraints[i] = {true, match.pose,
-                            options.matching_information_scale * match.constrained_information};
-        });
-      });
-      batch.clear();
-      batch_index.clear();
-    };
-    for_each_scan(open, input, [&](std::size_t index, const LaserScan& scan) {
-      batch.push_back(scan);
-      batch_index.push_back(index);
-      if (batch.size() == 256) flush();
-    });
-    flush();
-
+    const std::vector<ScanMatchConstraint> constraints =
+        match_scans(open, input, result.trajectory, field, slam, options, arena);
     PoseGraph graph;
     for (const auto& stamped : result.trajectory) graph.add_node(stamped.pose);
     for (std::size_t i = 1; i < n; ++i) {
@@ -112,15 +139,7 @@ RefinementResult refine_trajectory(const SourceOpener& open, const RefinementInp
           input.with_odometry
               ? Pose2::between(input.odometry[i - 1].pose, input.odometry[i].pose)
               : Pose2::between(input.trajectory[i - 1].pose, input.trajectory[i].pose);
-      const double distance = motion.translation().norm();
-      const double turn = std::abs(motion.theta());
-      const double st2 = std::pow(options.translation_sigma_floor_m, 2) +
-                         std::pow(options.translation_sigma_per_m * distance, 2);
-      const double sr2 = std::pow(options.rotation_sigma_floor_rad, 2) +
-                         std::pow(options.rotation_sigma_per_rad * turn, 2) +
-                         std::pow(options.rotation_sigma_per_m * distance, 2);
-      graph.add_relative(i - 1, i, motion,
-                         Eigen::Vector3d(1.0 / st2, 1.0 / st2, 1.0 / sr2).asDiagonal());
+      graph.add_relative(i - 1, i, motion, motion_information(motion, options));
     }
     std::size_t count = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -128,23 +147,21 @@ RefinementResult refine_trajectory(const SourceOpener& open, const RefinementInp
       graph.add_absolute(i, constraints[i].pose, constraints[i].information);
       ++count;
     }
-    if (count == 0) break;  // nothing to refine against; keep the filter's trajectory
+    if (count == 0) break;  // nothing to refine against; keep the estimate's trajectory
     result.constraints = count;
     result.chi_squared_before = graph.chi_squared();
     graph.optimize(10);
     result.chi_squared_after = graph.chi_squared();
     for (std::size_t i = 0; i < n; ++i) result.trajectory[i].pose = graph.poses()[i];
     ++result.passes;
-
     // The map again, from the map scans at their refined poses.
     RefinementInput refined = input;
     refined.trajectory = result.trajectory;
     MatchableMap rebuilt = build_map_at(open, refined, slam);
     result.grid = std::move(rebuilt.grid);
     field = std::move(rebuilt.field);
-    if (progress)
-      progress(
-          {static_cast<std::size_t>(pass + 1), static_cast<std::size_t>(options.passes), -1.0});
+    if (progress) progress({static_cast<std::size_t>(pass + 1),
+                            static_cast<std::size_t>(options.passes), -1.0});
   }
   if (result.passes == 0) result.grid = OccupancyGrid(slam.grid);
   return result;

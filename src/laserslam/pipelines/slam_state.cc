@@ -149,6 +149,57 @@ void write_slam_state(const std::filesystem::path& path, const SlamState& state)
   file.commit();
 }
 
+namespace {
+
+// The map's tiles: index, then the cells row by row.
+OccupancyGrid read_tiles(StateReader& reader, std::size_t tiles, const GridOptions& options) {
+  OccupancyGrid grid(options);
+  std::vector<CellValue> cells(static_cast<std::size_t>(kTileSize * kTileSize));
+  Cell tile_min{std::numeric_limits<int>::max(), std::numeric_limits<int>::max()};
+  Cell tile_max{std::numeric_limits<int>::min(), std::numeric_limits<int>::min()};
+  for (std::size_t t = 0; t < tiles; ++t) {
+    const auto tx = reader.get<std::int32_t>("tiles");
+    const auto ty = reader.get<std::int32_t>("tiles");
+    // Cell indices are int: a tile beyond +-2^24 would overflow them (and is ~10^5 km away).
+    constexpr std::int32_t kMaxTile = 1 << 24;
+    if (tx < -kMaxTile || tx > kMaxTile || ty < -kMaxTile || ty > kMaxTile) {
+      reader.fail("tiles", "tile index out of range");
+    }
+    // The grid's tile table spans the tiles' bounding box: a corrupt file with two tiles far
+    // apart must not make it gigabytes. 2^24 tiles is a 13 km square at 5 cm.
+    tile_min = {std::min(tile_min.x, tx), std::min(tile_min.y, ty)};
+    tile_max = {std::max(tile_max.x, tx), std::max(tile_max.y, ty)};
+    if (std::int64_t{tile_max.x - tile_min.x + 1} * (tile_max.y - tile_min.y + 1) > (1 << 24)) {
+      reader.fail("tiles", "the tiles span more than 2^24 tiles");
+    }
+    reader.read_bytes(cells.data(), cells.size() * sizeof(CellValue), "tiles");
+    const Cell low{tx * kTileSize, ty * kTileSize};
+    grid.reserve(low, {low.x + kTileSize - 1, low.y + kTileSize - 1});
+    for (int i = 0; i < kTileSize * kTileSize; ++i) {
+      const CellValue value = cells[static_cast<std::size_t>(i)];
+      if (value == kUnknownCell) continue;
+      if ((value & kUpdateMarker) != 0) reader.fail("tiles", "corrupt cell value");
+      grid.mutable_value({low.x + (i % kTileSize), low.y + (i / kTileSize)}) = value;
+    }
+  }
+  return grid;
+}
+
+Trajectory read_trajectory(StateReader& reader, std::size_t poses) {
+  Trajectory trajectory;
+  trajectory.reserve(poses);
+  for (std::size_t p = 0; p < poses; ++p) {
+    const auto t = reader.get<double>("trajectory");
+    const auto x = reader.get<double>("trajectory");
+    const auto y = reader.get<double>("trajectory");
+    const auto theta = reader.get<double>("trajectory");
+    trajectory.push_back({t, {x, y, theta}});
+  }
+  return trajectory;
+}
+
+}  // namespace
+
 SlamState read_slam_state(const std::filesystem::path& path) {
   StateReader reader(path);
   const std::string magic = reader.line();
@@ -186,42 +237,8 @@ SlamState read_slam_state(const std::filesystem::path& path) {
   constexpr std::uint64_t kTileRecordBytes = 8 + sizeof(CellValue) * kTileSize * kTileSize;
   reader.require_records(tiles, kTileRecordBytes, "tiles");
   reader.require_records(poses, 4 * sizeof(double), "trajectory");
-  std::vector<CellValue> cells(static_cast<std::size_t>(kTileSize * kTileSize));
-  Cell tile_min{std::numeric_limits<int>::max(), std::numeric_limits<int>::max()};
-  Cell tile_max{std::numeric_limits<int>::min(), std::numeric_limits<int>::min()};
-  for (std::size_t t = 0; t < tiles; ++t) {
-    const auto tx = reader.get<std::int32_t>("tiles");
-    const auto ty = reader.get<std::int32_t>("tiles");
-    // Cell indices are int: a tile beyond +-2^24 would overflow them (and is ~10^5 km away).
-    constexpr std::int32_t kMaxTile = 1 << 24;
-    if (tx < -kMaxTile || tx > kMaxTile || ty < -kMaxTile || ty > kMaxTile) {
-      reader.fail("tiles", "tile index out of range");
-    }
-    // The grid's tile table spans the tiles' bounding box: a corrupt file with two tiles far
-    // apart must not make it gigabytes. 2^24 tiles is a 13 km square at 5 cm.
-    tile_min = {std::min(tile_min.x, tx), std::min(tile_min.y, ty)};
-    tile_max = {std::max(tile_max.x, tx), std::max(tile_max.y, ty)};
-    if (std::int64_t{tile_max.x - tile_min.x + 1} * (tile_max.y - tile_min.y + 1) > (1 << 24)) {
-      reader.fail("tiles", "the tiles span more than 2^24 tiles");
-    }
-    reader.read_bytes(cells.data(), cells.size() * sizeof(CellValue), "tiles");
-    const Cell low{tx * kTileSize, ty * kTileSize};
-    state.grid.reserve(low, {low.x + kTileSize - 1, low.y + kTileSize - 1});
-    for (int i = 0; i < kTileSize * kTileSize; ++i) {
-      const CellValue value = cells[static_cast<std::size_t>(i)];
-      if (value == kUnknownCell) continue;
-      if ((value & kUpdateMarker) != 0) reader.fail("tiles", "corrupt cell value");
-      state.grid.mutable_value({low.x + (i % kTileSize), low.y + (i / kTileSize)}) = value;
-    }
-  }
-  state.trajectory.reserve(poses);
-  for (std::size_t p = 0; p < poses; ++p) {
-    const auto t = reader.get<double>("trajectory");
-    const auto x = reader.get<double>("trajectory");
-    const auto y = reader.get<double>("trajectory");
-    const auto theta = reader.get<double>("trajectory");
-    state.trajectory.push_back({t, {x, y, theta}});
-  }
+  state.grid = read_tiles(reader, tiles, grid_options);
+  state.trajectory = read_trajectory(reader, poses);
   if (!reader.at_end()) reader.fail("trajectory", "unexpected data after the trajectory");
   return state;
 }
