@@ -31,8 +31,8 @@
 
 #include "laserslam/eval/eval_job.h"
 #include "laserslam/io/log_source.h"
-#include "laserslam/io/options_yaml.h"
 #include "laserslam/io/number_format.h"
+#include "laserslam/io/options_yaml.h"
 #include "laserslam/io/tum_file.h"
 #include "laserslam/pipelines/slam_job.h"
 #include "support/robustness_suite.h"
@@ -61,17 +61,28 @@ Arguments parse(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
     const std::string value = argv[i + 1];
-    if (key == "--out") a.out = value;
-    else if (key == "--jobs") a.jobs = std::stoul(value);
-    else if (key == "--groups") a.groups = split(value);
-    else if (key == "--methods") a.methods = split(value);
-    else if (key == "--logs") a.logs = split(value);
-    else if (key == "--noise-seeds") a.noise_seeds = split_numbers<int>(value);
-    else if (key == "--levels") a.levels = split(value);
-    else if (key == "--filter-seeds") a.filter_seeds = split_numbers<std::uint64_t>(value);
-    else if (key == "--particles") a.particle_counts = split_numbers<std::size_t>(value);
-    else if (key == "--particle-logs") a.particle_logs = split(value);
-    else if (key == "--set") a.sets.push_back(value);
+    if (key == "--out")
+      a.out = value;
+    else if (key == "--jobs")
+      a.jobs = std::stoul(value);
+    else if (key == "--groups")
+      a.groups = split(value);
+    else if (key == "--methods")
+      a.methods = split(value);
+    else if (key == "--logs")
+      a.logs = split(value);
+    else if (key == "--noise-seeds")
+      a.noise_seeds = split_numbers<int>(value);
+    else if (key == "--levels")
+      a.levels = split(value);
+    else if (key == "--filter-seeds")
+      a.filter_seeds = split_numbers<std::uint64_t>(value);
+    else if (key == "--particles")
+      a.particle_counts = split_numbers<std::size_t>(value);
+    else if (key == "--particle-logs")
+      a.particle_logs = split(value);
+    else if (key == "--set")
+      a.sets.push_back(value);
     else {
       std::fprintf(stderr, "robustness_runner: unknown option %s\n", key.c_str());
       std::exit(2);
@@ -86,8 +97,8 @@ bool wanted(const Arguments& a, const std::string& log) {
 
 // The noisy log of a corrected one (made once, kept in DIR/inputs).
 std::pair<fs::path, fs::path> noisy_input(const fs::path& datasets, const fs::path& corrected,
-                                          const fs::path& inputs, const std::string& name,
-                                          int seed, const std::string& level) {
+                                          const fs::path& inputs, const std::string& name, int seed,
+                                          const std::string& level) {
   const std::string stem = name + "-s" + std::to_string(seed) + (level == "strong" ? "-hi" : "");
   const fs::path log = inputs / (stem + ".log");
   const fs::path reference = inputs / (stem + ".ref.tum");
@@ -136,13 +147,31 @@ std::vector<Run> plan(const Arguments& a, const fs::path& datasets) {
         const auto [log, reference] = noisy_input(datasets, file, inputs, name, seed, level);
         for (const std::string& method : a.methods) {
           if (!noisy) break;
-          runs.push_back({name + "-s" + std::to_string(seed) + "-" + level + "-" + method, "noisy",
-                          name, level, seed, method, 30, 1, log, reference, {}});
+          runs.push_back({name + "-s" + std::to_string(seed) + "-" + level + "-" + method,
+                          "noisy",
+                          name,
+                          level,
+                          seed,
+                          method,
+                          30,
+                          1,
+                          log,
+                          reference,
+                          {}});
         }
         for (const std::size_t count : a.particle_counts) {
           if (!particles) break;
-          runs.push_back({name + "-p" + std::to_string(count), "particles", name, level, seed,
-                          "filter", count, 1, log, reference, {}});
+          runs.push_back({name + "-p" + std::to_string(count),
+                          "particles",
+                          name,
+                          level,
+                          seed,
+                          "filter",
+                          count,
+                          1,
+                          log,
+                          reference,
+                          {}});
         }
       }
     }
@@ -163,7 +192,15 @@ std::vector<Run> plan(const Arguments& a, const fs::path& datasets) {
           method == "graph" ? std::vector<std::uint64_t>{1} : a.filter_seeds;
       for (const std::uint64_t seed : seeds) {
         runs.push_back({std::string(raw.name) + "-raw-" + method + "-seed" + std::to_string(seed),
-                        "raw", raw.name, "raw", 0, method, 30, seed, datasets / raw.log, {},
+                        "raw",
+                        raw.name,
+                        "raw",
+                        0,
+                        method,
+                        30,
+                        seed,
+                        datasets / raw.log,
+                        {},
                         datasets / raw.relations});
       }
     }
@@ -251,8 +288,11 @@ std::vector<Finished> run_all(const std::vector<Run>& runs, const Arguments& a) 
     if (done <= 0) break;
     const Run& run = *running.at(done);
     running.erase(done);
-    Finished result{run, {}, seconds(usage.ru_utime) + seconds(usage.ru_stime),
-                    static_cast<double>(usage.ru_maxrss) / 1024.0, {}};
+    Finished result{run,
+                    {},
+                    seconds(usage.ru_utime) + seconds(usage.ru_stime),
+                    static_cast<double>(usage.ru_maxrss) / 1024.0,
+                    {}};
     const fs::path outcome = a.out / "runs" / run.id / "metrics.json";
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(outcome)) {
       result.outcome = Metrics::read(outcome);
@@ -264,7 +304,9 @@ std::vector<Finished> run_all(const std::vector<Run>& runs, const Arguments& a) 
       line = result.outcome.contains("ate_rmse_m")
                  ? "ate " + laserslam::format_fixed(result.outcome.number("ate_rmse_m"), 3) + " m"
                  : "relation " +
-                       laserslam::format_fixed(result.outcome.number("relation_translation_error_mean_m"), 4) + " m";
+                       laserslam::format_fixed(
+                           result.outcome.number("relation_translation_error_mean_m"), 4) +
+                       " m";
     }
     std::printf("%-40s %s  cpu %.1f s\n", run.id.c_str(), line.c_str(), result.cpu_s);
     std::fflush(stdout);

@@ -59,7 +59,8 @@ void noisy_tables(std::ostream& md, const Arguments& a, const std::vector<Finish
         md << "| " << log << " | " << level << " |";
         double worst = 0.0;
         for (const int seed : a.noise_seeds) {
-          const Finished* f = find(all, log + "-s" + std::to_string(seed) + "-" + level + "-" + method);
+          const Finished* f =
+              find(all, log + "-s" + std::to_string(seed) + "-" + level + "-" + method);
           md << " " << noisy_cell(f) << " |";
           if (f != nullptr && f->error.empty()) worst = std::max(worst, ate(*f));
         }

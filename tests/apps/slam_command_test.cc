@@ -19,7 +19,8 @@ using testing::TemporaryDirectory;
 using testing::write_text_file;
 
 // Odometry worse than the logged one: every increment 10 % too long and turning 10 % too far
-// plus 0.03 rad per metre (wheels of the wrong size, one of them worn), applied in the order the log gives them.
+// plus 0.03 rad per metre (wheels of the wrong size, one of them worn), applied in the order the
+// log gives them.
 class WorseOdometry {
  public:
   Pose2 operator()(const Pose2& logged) {
@@ -29,8 +30,8 @@ class WorseOdometry {
     }
     const Pose2 step = Pose2::between(*last_logged_, logged);
     const double distance = step.translation().norm();
-    last_worse_ = *last_worse_ * Pose2(1.1 * step.x(), 1.1 * step.y(),
-                                       1.1 * step.theta() + 0.03 * distance);
+    last_worse_ =
+        *last_worse_ * Pose2(1.1 * step.x(), 1.1 * step.y(), 1.1 * step.theta() + 0.03 * distance);
     last_logged_ = logged;
     return *last_worse_;
   }
@@ -55,7 +56,8 @@ void write_segment(const std::filesystem::path& log, std::size_t begin, std::siz
     if (scan != nullptr && scan->odometry_pose) {
       scan->odometry_pose = worse(*scan->odometry_pose);
       scan->laser_pose = *scan->odometry_pose * scan->laser_offset;
-      if (scans >= begin && scans < end) odometry.push_back({scan->timestamp_s, *scan->odometry_pose});
+      if (scans >= begin && scans < end)
+        odometry.push_back({scan->timestamp_s, *scan->odometry_pose});
     }
     if (scans >= begin && scans < end) writer.write(*measurement);
     if (scan != nullptr && ++scans >= end) break;

@@ -70,7 +70,8 @@ TEST(BranchAndBoundSearch, SearchesTheWholeCircle) {
   const PrecomputationStack stack = stack_of(map, 7);
   const Pose2 truth(6.1, 0.9, -2.5);
   const Pose2 guess(6.5, 1.3, 1.0);  // 3.5 rad off
-  const auto found = branch_and_bound_search(stack, scan_at(truth), guess, {1.0, 3.2}, with_min_score(0.5));
+  const auto found =
+      branch_and_bound_search(stack, scan_at(truth), guess, {1.0, 3.2}, with_min_score(0.5));
   ASSERT_TRUE(found.has_value());
   EXPECT_LT((found->pose.translation() - truth.translation()).norm(), 0.06) << found->pose;
   EXPECT_LT(std::abs(normalize_angle(found->pose.theta() - truth.theta())), 0.02);
@@ -83,8 +84,10 @@ TEST(BranchAndBoundSearch, ReturnsTheBestPoseOfTheLatticeLikeAnExhaustiveSearch)
   const Pose2 truth(3.2, 1.1, 0.05);
   const Pose2 guess = truth * Pose2(0.4, 0.3, 0.1);
   const auto points = scan_at(truth);
-  const auto pruned = branch_and_bound_search(deep, points, guess, {0.6, 0.15}, with_min_score(0.0));
-  const auto exhaustive = branch_and_bound_search(flat, points, guess, {0.6, 0.15}, with_min_score(0.0));
+  const auto pruned =
+      branch_and_bound_search(deep, points, guess, {0.6, 0.15}, with_min_score(0.0));
+  const auto exhaustive =
+      branch_and_bound_search(flat, points, guess, {0.6, 0.15}, with_min_score(0.0));
   ASSERT_TRUE(pruned && exhaustive);
   EXPECT_DOUBLE_EQ(pruned->score, exhaustive->score);
   EXPECT_TRUE(pruned->pose.is_approx(exhaustive->pose, 1e-9)) << pruned->pose << exhaustive->pose;

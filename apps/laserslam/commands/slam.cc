@@ -59,8 +59,7 @@ void run_slam_on_log(const SlamArguments& arguments, const SlamJobOptions& optio
   // The log is read once by the filter and again by the back end and for corrected.log.
   const std::string log = arguments.log;
   auto bad_lines = std::make_shared<CarmenStatistics>();
-  const SourceOpener open = [log, log_options,
-                             bad_lines]() -> std::unique_ptr<MeasurementSource> {
+  const SourceOpener open = [log, log_options, bad_lines]() -> std::unique_ptr<MeasurementSource> {
     return std::make_unique<StatisticsKeeper>(open_log(log, log_options), bad_lines);
   };
   open();  // fails early on a missing or unreadable log

@@ -33,9 +33,8 @@ DiscreteScans discretize(const std::vector<Eigen::Vector2d>& points, const Pose2
   double max_range = resolution_m;
   for (const auto& p : points) max_range = std::max(max_range, p.norm());
   // Hess et al. eq. 7: the step that moves a point at max_range by about one cell.
-  const double step =
-      std::acos(std::clamp(1.0 - resolution_m * resolution_m / (2.0 * max_range * max_range),
-                           -1.0, 1.0));
+  const double step = std::acos(
+      std::clamp(1.0 - resolution_m * resolution_m / (2.0 * max_range * max_range), -1.0, 1.0));
   const bool full_circle = window.angular_rad >= std::numbers::pi;
   const int half = full_circle ? static_cast<int>(std::ceil(std::numbers::pi / step))
                                : static_cast<int>(std::ceil(window.angular_rad / step));
@@ -159,9 +158,8 @@ class Search {
     const auto a = static_cast<std::size_t>(angle);
     const int width = 1 << level;
     const double offset = scans_.angle_offsets_rad[a];
-    const double penalty =
-        linear_penalty_ * (least_square(dx, width) + least_square(dy, width)) +
-        angular_penalty_ * offset * offset;
+    const double penalty = linear_penalty_ * (least_square(dx, width) + least_square(dy, width)) +
+                           angular_penalty_ * offset * offset;
     return {angle, dx, dy, level, bound(stack_, scans_.cells[a], level, dx, dy) - penalty};
   }
 
@@ -195,7 +193,8 @@ PrecomputationStack::PrecomputationStack(const OccupancyGrid& grid, const Distan
   std::array<std::uint8_t, 256> likelihood_of_code{};
   for (int code = 0; code < 256; ++code) {
     const double d = field.distance_of_code(static_cast<DistanceField::Code>(code));
-    const double value = code == DistanceField::kFar ? 0.0 : std::exp(-d * d / (2.0 * sigma * sigma));
+    const double value =
+        code == DistanceField::kFar ? 0.0 : std::exp(-d * d / (2.0 * sigma * sigma));
     likelihood_of_code[static_cast<std::size_t>(code)] =
         static_cast<std::uint8_t>(std::lround(255.0 * value));
   }
@@ -244,10 +243,9 @@ std::optional<BranchAndBoundMatch> branch_and_bound_search(
   const std::optional<Candidate> best = Search(stack, scans, window, options, initial).run();
   if (!best) return std::nullopt;
   const auto a = static_cast<std::size_t>(best->angle);
-  return BranchAndBoundMatch{
-      Pose2(initial.x() + best->dx * resolution, initial.y() + best->dy * resolution,
-            scans.angles_rad[a]),
-      bound(stack, scans.cells[a], 0, best->dx, best->dy)};
+  return BranchAndBoundMatch{Pose2(initial.x() + best->dx * resolution,
+                                   initial.y() + best->dy * resolution, scans.angles_rad[a]),
+                             bound(stack, scans.cells[a], 0, best->dx, best->dy)};
 }
 
 }  // namespace laserslam

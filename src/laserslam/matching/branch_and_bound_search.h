@@ -33,9 +33,8 @@ struct PrecomputationOptions {
 class PrecomputationStack {
  public:
   // Covers the cells [min_cell, max_cell] of a submap's grid and distance field.
-  PrecomputationStack(const OccupancyGrid& grid, const DistanceField& field,
-                      const Cell& min_cell, const Cell& max_cell,
-                      const PrecomputationOptions& options);
+  PrecomputationStack(const OccupancyGrid& grid, const DistanceField& field, const Cell& min_cell,
+                      const Cell& max_cell, const PrecomputationOptions& options);
 
   int depth() const { return static_cast<int>(levels_.size()); }
   double resolution_m() const { return resolution_m_; }

@@ -169,8 +169,7 @@ Pose2 ScanMatcher::search(const DistanceField& field, const std::vector<Eigen::V
   }
   // A typical point moves by about one coarse kernel width per angular step.
   const double angular_step = std::min(0.05, sigma / (1.5 * rotation_scale(points)));
-  const int angular_steps =
-      static_cast<int>(std::ceil(window.angular_rad / angular_step));
+  const int angular_steps = static_cast<int>(std::ceil(window.angular_rad / angular_step));
   const int linear_steps = static_cast<int>(std::ceil(window.linear_m / resolution));
   std::vector<Cell> cells(points.size());
   double best_score = -1.0;

@@ -48,8 +48,7 @@ void run_back_end_behind_filter(const SourceOpener& open, const SlamEstimatorSet
   if (setup.start.grid) front_end.resume({Pose2(), std::nullopt, &*setup.start.grid});
   estimate.graph = std::make_unique<GraphSlam>(*setup.back_end, map);
   const auto source = open();
-  ScanStream stream(*source, estimate.laser,
-                    setup.slam->motion_source == MotionSource::kOdometry);
+  ScanStream stream(*source, estimate.laser, setup.slam->motion_source == MotionSource::kOdometry);
   ScansOnNodes scans;
   std::size_t index = 0;
   while (auto item = stream.next()) {
@@ -112,8 +111,8 @@ SlamEstimate run_graph_estimate(const SourceOpener& open, const SlamEstimatorSet
   const ScanMapOptions map = scan_map_options(*setup.slam);
   LocalSlam front_end(*setup.local_slam, map, setup.slam->motion_source);
   if (setup.start.pose) {
-    front_end.resume({*setup.start.pose, setup.start.odometry,
-                      setup.start.grid ? &*setup.start.grid : nullptr});
+    front_end.resume(
+        {*setup.start.pose, setup.start.odometry, setup.start.grid ? &*setup.start.grid : nullptr});
   }
   SlamEstimate estimate;
   estimate.graph = std::make_unique<GraphSlam>(*setup.back_end, map);

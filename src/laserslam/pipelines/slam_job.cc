@@ -179,14 +179,14 @@ SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& optio
                            const ProgressCallback& progress) {
   options.validate();
   const auto start_time = std::chrono::steady_clock::now();
-  SlamEstimatorSetup setup{&options.slam,
-                           &options.local_slam,
-                           &options.back_end,
-                           options.back_end_enabled,
-                           options.laser_sensor.empty() && resume ? resume->laser_sensor
-                                                                   : options.laser_sensor,
-                           resume_start(options, resume),
-                           progress};
+  SlamEstimatorSetup setup{
+      &options.slam,
+      &options.local_slam,
+      &options.back_end,
+      options.back_end_enabled,
+      options.laser_sensor.empty() && resume ? resume->laser_sensor : options.laser_sensor,
+      resume_start(options, resume),
+      progress};
   SlamEstimate estimate = options.method == SlamMethod::kGraph
                               ? run_graph_estimate(open, setup)
                               : run_filter_estimate(open, std::move(setup));

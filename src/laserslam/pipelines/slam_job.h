@@ -48,8 +48,8 @@ struct SlamJobResult {
   Trajectory filter_trajectory;  // this run's front end (best particle, or local poses)
   Trajectory odometry;           // the odometry of this run's scans, as read
   SlamState state;               // what --resume continues from (map, pose, trajectory)
-  RbpfStatistics statistics;  // the filter's (method filter)
-  GraphSlamStatistics graph;  // the back end's
+  RbpfStatistics statistics;     // the filter's (method filter)
+  GraphSlamStatistics graph;     // the back end's
   std::vector<LoopClosureEvent> loop_closures;
   std::size_t scans = 0;  // of this run
   Metrics metrics;

@@ -46,10 +46,11 @@ MatchableMap build_map_at(const SourceOpener& open, const RefinementInput& input
     if (scan < in_map.size()) in_map[scan] = true;
   }
   const ScanInserter inserter(slam.sensor_model);
-  MatchableMap map = input.prior_map != nullptr
-                         ? MatchableMap(*input.prior_map, DistanceField::from_grid(
-                                                              *input.prior_map, slam.distance_field))
-                         : MatchableMap(slam.grid, slam.distance_field);
+  MatchableMap map =
+      input.prior_map != nullptr
+          ? MatchableMap(*input.prior_map,
+                         DistanceField::from_grid(*input.prior_map, slam.distance_field))
+          : MatchableMap(slam.grid, slam.distance_field);
   for_each_scan(open, input, [&](std::size_t index, const LaserScan& scan) {
     if (in_map[index]) map.insert(scan, input.trajectory[index].pose, slam.range_data, inserter);
   });
@@ -160,8 +161,9 @@ RefinementResult refine_trajectory(const SourceOpener& open, const RefinementInp
     MatchableMap rebuilt = build_map_at(open, refined, slam);
     result.grid = std::move(rebuilt.grid);
     field = std::move(rebuilt.field);
-    if (progress) progress({static_cast<std::size_t>(pass + 1),
-                            static_cast<std::size_t>(options.passes), -1.0});
+    if (progress)
+      progress(
+          {static_cast<std::size_t>(pass + 1), static_cast<std::size_t>(options.passes), -1.0});
   }
   if (result.passes == 0) result.grid = OccupancyGrid(slam.grid);
   return result;

@@ -13,7 +13,7 @@ using testing::DriveOptions;
 using testing::SyntheticLog;
 
 struct GraphRun {
-  std::vector<Pose2> nodes;            // solved global node poses
+  std::vector<Pose2> nodes;             // solved global node poses
   std::vector<std::size_t> node_scans;  // the scan each node was made from
   GraphSlamStatistics statistics;
   std::vector<LoopClosureEvent> closures;
@@ -117,9 +117,8 @@ TEST(GraphSlam, TakesNoClosureAlongAFeaturelessCorridor) {
   const auto world = testing::SyntheticWorld::corridor(30.0, 2.05);
   DriveOptions drive;
   drive.step_m = 0.2;
-  const SyntheticLog log = testing::drive(world, {{-13.0, 0.3}, {13.0, 0.3}, {13.0, -0.3},
-                                                  {-13.0, -0.3}},
-                                          false, drive);
+  const SyntheticLog log =
+      testing::drive(world, {{-13.0, 0.3}, {13.0, 0.3}, {13.0, -0.3}, {-13.0, -0.3}}, false, drive);
   GraphSlamOptions options;
   options.background = false;
   const GraphRun run = run_graph(log, options);

@@ -61,9 +61,10 @@ TEST(LoopClosureFilter, MatchesThatContradictEachOtherAreNeverTaken) {
   // 1.5 m, or a turn), so no two imply the same correction.
   const StraightPath path;
   LoopClosureFilter filter(LoopClosureOptions{});
-  EXPECT_TRUE(filter.filter({match_of(50, 0.5), match_of(51, -0.5), match_of(52, 1.5),
-                             match_of(53, 0.5, 0.3)},
-                            path.estimate())
+  EXPECT_TRUE(filter
+                  .filter({match_of(50, 0.5), match_of(51, -0.5), match_of(52, 1.5),
+                           match_of(53, 0.5, 0.3)},
+                          path.estimate())
                   .empty());
   EXPECT_EQ(filter.waiting(), 4U);
   // A match waits at most pending_nodes (40) nodes: when node 95 is matched, all four expire.

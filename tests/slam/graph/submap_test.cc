@@ -31,10 +31,10 @@ TEST(ActiveSubmaps, EveryNodeAfterTheFirstHalfGoesIntoTwoSubmaps) {
   for (std::size_t k = 0; k < finished.size(); ++k) {
     EXPECT_EQ(finished[k]->id(), k);
     EXPECT_TRUE(finished[k]->finished());
-    EXPECT_EQ(finished[k]->nodes(), (std::vector<std::size_t>{2 * k, 2 * k + 1, 2 * k + 2,
-                                                               2 * k + 3}));
-    EXPECT_TRUE(finished[k]->local_pose().is_approx(
-        Pose2(1.0 + 0.2 * static_cast<double>(k), 1.0, 0.0)))
+    EXPECT_EQ(finished[k]->nodes(),
+              (std::vector<std::size_t>{2 * k, 2 * k + 1, 2 * k + 2, 2 * k + 3}));
+    EXPECT_TRUE(
+        finished[k]->local_pose().is_approx(Pose2(1.0 + 0.2 * static_cast<double>(k), 1.0, 0.0)))
         << "a submap's origin is its first node";
   }
   EXPECT_EQ(submaps.submaps_started(), 5U);

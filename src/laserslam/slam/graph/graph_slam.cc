@@ -125,8 +125,8 @@ class GraphSlam::Worker {
         // How near the node passes the submap's own nodes (a submap may be long and bent).
         double distance = 1e300;
         for (const std::size_t member : record.submap->nodes()) {
-          distance = std::min(
-              distance, (job.poses.nodes[member].translation() - node.translation()).norm());
+          distance = std::min(distance,
+                              (job.poses.nodes[member].translation() - node.translation()).norm());
         }
         if (distance <= o.max_candidate_distance_m) near.emplace_back(distance, s);
       }
@@ -170,8 +170,7 @@ class GraphSlam::Worker {
         if (!bounds) return;
         built[k] = std::make_shared<const PrecomputationStack>(
             submap.grid(), submap.field(), bounds->first, bounds->second,
-            PrecomputationOptions{o.branch_and_bound_depth, o.likelihood_sigma_m,
-                                  o.unknown_score});
+            PrecomputationOptions{o.branch_and_bound_depth, o.likelihood_sigma_m, o.unknown_score});
       });
     });
     for (std::size_t k = 0; k < missing.size(); ++k) {
@@ -323,9 +322,8 @@ void GraphSlam::apply(JobResult result) {
     poses_.nodes[i] = i < solved.nodes.size() ? solved.nodes[i] : to_global(nodes_[i]->local_pose);
   }
   for (std::size_t s = 0; s < poses_.submaps.size(); ++s) {
-    poses_.submaps[s] = s < solved.submaps.size()
-                            ? solved.submaps[s]
-                            : to_global(submaps_[s].submap->local_pose());
+    poses_.submaps[s] =
+        s < solved.submaps.size() ? solved.submaps[s] : to_global(submaps_[s].submap->local_pose());
   }
   ++statistics_.optimizations;
   statistics_.closure_searches += result.searches;

@@ -81,15 +81,15 @@ LocalScan LocalSlam::add_scan(const LaserScan& scan, const std::optional<Pose2>&
     }
     const Pose2 since_last = Pose2::between(*last_pose_, result.local_pose);
     if (node_policy_.should_update(since_last, scan.timestamp_s)) {
-      result.node = make_node(scan, odometry, result.local_pose, std::move(points),
-                              result.matched ? match.constrained_information
-                                             : Eigen::Matrix3d::Zero().eval());
+      result.node = make_node(
+          scan, odometry, result.local_pose, std::move(points),
+          result.matched ? match.constrained_information : Eigen::Matrix3d::Zero().eval());
     }
   }
   if (!last_pose_) {
     node_policy_.should_update(Pose2(), scan.timestamp_s);  // the first scan is a node
-    result.node = make_node(scan, odometry, result.local_pose, std::move(points),
-                            Eigen::Matrix3d::Zero());
+    result.node =
+        make_node(scan, odometry, result.local_pose, std::move(points), Eigen::Matrix3d::Zero());
   }
   last_pose_ = result.local_pose;
   if (with_odometry) last_odometry_ = odometry.value_or(last_odometry_.value_or(Pose2()));

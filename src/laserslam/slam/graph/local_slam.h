@@ -69,9 +69,9 @@ struct LocalSlamOptions {
 struct LocalNode {
   std::size_t index = 0;  // ordinal among the nodes
   double timestamp_s = 0.0;
-  Pose2 local_pose;               // base, local frame
-  std::optional<Pose2> odometry;  // the odometry reading at the scan (with odometry)
-  LaserScan scan;                 // for the map (intensities dropped)
+  Pose2 local_pose;                     // base, local frame
+  std::optional<Pose2> odometry;        // the odometry reading at the scan (with odometry)
+  LaserScan scan;                       // for the map (intensities dropped)
   std::vector<Eigen::Vector2d> points;  // the matching points, base frame
   // Information of the match against the matching submap (without degenerate directions);
   // zero when the scan was not matched (the first, or a failed match).

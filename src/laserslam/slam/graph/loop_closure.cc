@@ -42,7 +42,8 @@ void LoopClosureOptions::validate() const {
 }
 
 SearchWindow LoopClosureOptions::window_after(double path_since_tied_m) const {
-  return {std::min(linear_window_max_m, linear_window_floor_m + linear_window_per_m * path_since_tied_m),
+  return {std::min(linear_window_max_m,
+                   linear_window_floor_m + linear_window_per_m * path_since_tied_m),
           std::min(angular_window_max_rad,
                    angular_window_floor_rad + angular_window_per_m * path_since_tied_m)};
 }
@@ -87,8 +88,8 @@ std::optional<LoopClosureMatch> match_in_submap(const std::vector<Eigen::Vector2
   if (!found) return std::nullopt;
   if (options.ambiguity_ratio < 1.0) {
     BranchAndBoundOptions rival;
-    rival.min_score = options.unknown_score +
-                      options.ambiguity_ratio * (found->score - options.unknown_score);
+    rival.min_score =
+        options.unknown_score + options.ambiguity_ratio * (found->score - options.unknown_score);
     rival.excluded_pose = found->pose;
     rival.excluded_radius_m = options.ambiguity_radius_m;
     rival.excluded_radius_rad = options.ambiguity_radius_rad;
