@@ -49,18 +49,6 @@ TEST(PoseGraph, WeighsConstraintsByTheirInformation) {
   EXPECT_NEAR(graph.poses()[0].theta(), 0.0, 1e-6);
 }
 
-}  // namespace
-}  // namespace laserslam
-
-namespace laserslam {
-namespace {
-
-Eigen::Matrix3d isotropic(double sigma_xy, double sigma_theta) {
-  return Eigen::Vector3d(1.0 / (sigma_xy * sigma_xy), 1.0 / (sigma_xy * sigma_xy),
-                         1.0 / (sigma_theta * sigma_theta))
-      .asDiagonal();
-}
-
 TEST(PoseGraph, SolvesAChainAgainstHandComputedPoses) {
   // Node 0 fixed at the origin; node 1 measured 1 m ahead from node 0 (σ 0.1) and, absolutely,
   // at x = 1.3 (σ 0.2): the weighted mean along x is (1/0.01 · 1 + 1/0.04 · 1.3) / (125) = 1.06.
@@ -70,9 +58,9 @@ TEST(PoseGraph, SolvesAChainAgainstHandComputedPoses) {
   graph.add_node(Pose2(0.5, 0.2, 0.1));
   graph.add_node(Pose2(0.0, 0.0, 0.0));
   graph.set_fixed(0);
-  graph.add_relative(0, 1, Pose2(1.0, 0.0, 0.0), isotropic(0.1, 0.01));
-  graph.add_absolute(1, Pose2(1.3, 0.0, 0.0), isotropic(0.2, 0.02));
-  graph.add_relative(1, 2, Pose2(0.0, 1.0, M_PI / 2), isotropic(0.1, 0.01));
+  graph.add_relative(0, 1, Pose2(1.0, 0.0, 0.0), information(0.1, 0.01));
+  graph.add_absolute(1, Pose2(1.3, 0.0, 0.0), information(0.2, 0.02));
+  graph.add_relative(1, 2, Pose2(0.0, 1.0, M_PI / 2), information(0.1, 0.01));
   const PoseGraphSolveSummary summary = graph.solve();
   EXPECT_LT(summary.cost_after, summary.cost_before);
   EXPECT_TRUE(graph.poses()[0].is_approx(Pose2()));
@@ -97,10 +85,10 @@ struct SquareWithFalseClosure {
     for (std::size_t i = 0; i < 4; ++i) {
       pose = pose * side;
       graph.add_node(pose);
-      graph.add_relative(i, i + 1, side, isotropic(0.02, 0.01));
+      graph.add_relative(i, i + 1, side, information(0.02, 0.01));
     }
-    graph.add_relative(0, 4, Pose2(), isotropic(0.05, 0.02), kernel);
-    false_closure = graph.add_relative(0, 4, Pose2(1.5, 0.0, 0.0), isotropic(0.05, 0.02), kernel);
+    graph.add_relative(0, 4, Pose2(), information(0.05, 0.02), kernel);
+    false_closure = graph.add_relative(0, 4, Pose2(1.5, 0.0, 0.0), information(0.05, 0.02), kernel);
   }
 };
 

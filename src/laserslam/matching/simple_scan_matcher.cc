@@ -177,89 +177,111 @@ void SimpleScanMatcherOptions::validate() const {
 SimpleScanMatcher::SimpleScanMatcher(SimpleScanMatcherOptions options)
     : options_((options.validate(), options)) {}
 
-PointScanMatch SimpleScanMatcher::match(const SensedPoints& map, const SensedPoints& scan,
-                                        const std::optional<MatchPrior>& prior) const {
-  PointScanMatch result;
-  if (map.points.empty() || scan.points.empty()) return result;
-  SimpleScanMatcherOptions o = options_;
+namespace {
+
+// Both point sets with their oriented normals, blobs moved to their centres, and the options
+// and prior mean the match runs with.
+struct PreparedMatch {
+  SimpleScanMatcherOptions o;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector2d> map_normals;
+  std::vector<Eigen::Vector2d> scan_normals;
+  std::vector<Eigen::Vector2d> map_points;
+  std::vector<Eigen::Vector2d> scan_points;
+};
+
+// Blobs (posts, trunks) stand for their centre: each point moved on along its beam by the
+// blob radius, so that views from different sides meet.
+std::vector<Eigen::Vector2d> centred(const SensedPoints& set,
+                                     const std::vector<Eigen::Vector2d>& normals,
+                                     double blob_radius_m) {
+  std::vector<Eigen::Vector2d> points = set.points;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector2d ray = set.points[i] - set.sensors[i];
+    if (normals[i].squaredNorm() < 0.5 && ray.norm() > 1e-9) {
+      points[i] += blob_radius_m / ray.norm() * ray;
+    }
+  }
+  return points;
+}
+
+PreparedMatch prepare(const SensedPoints& map, const SensedPoints& scan, SimpleScanMatcherOptions o,
+                      const std::optional<MatchPrior>& prior) {
+  PreparedMatch p;
   if (prior) {
     o.prior_sigma_m = prior->sigma_m;
     o.prior_sigma_rad = prior->sigma_rad;
     o.search_radius_m = std::min(o.search_radius_m, 3.0 * prior->sigma_m);
     o.search_angle_rad = std::min(o.search_angle_rad, 3.0 * prior->sigma_rad);
-    mean = {prior->mean.x(), prior->mean.y(), prior->mean.theta()};
+    p.mean = {prior->mean.x(), prior->mean.y(), prior->mean.theta()};
   }
-  const std::vector<Eigen::Vector2d> map_normals =
-      oriented_normals(map, o.normal_radius_m, o.max_normal_radius_m);
-  const std::vector<Eigen::Vector2d> scan_normals =
-      oriented_normals(scan, o.normal_radius_m, o.max_normal_radius_m);
-  // Blobs (posts, trunks) stand for their centre: each point moved on along its beam by the
-  // blob radius, so that views from different sides meet.
-  const auto centred = [&](const SensedPoints& set, const std::vector<Eigen::Vector2d>& normals) {
-    std::vector<Eigen::Vector2d> points = set.points;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const Eigen::Vector2d ray = set.points[i] - set.sensors[i];
-      if (normals[i].squaredNorm() < 0.5 && ray.norm() > 1e-9) {
-        points[i] += o.blob_radius_m / ray.norm() * ray;
-      }
-    }
-    return points;
-  };
-  const std::vector<Eigen::Vector2d> map_points = centred(map, map_normals);
-  const std::vector<Eigen::Vector2d> scan_points = centred(scan, scan_normals);
+  p.o = o;
+  p.map_normals = oriented_normals(map, o.normal_radius_m, o.max_normal_radius_m);
+  p.scan_normals = oriented_normals(scan, o.normal_radius_m, o.max_normal_radius_m);
+  p.map_points = centred(map, p.map_normals, o.blob_radius_m);
+  p.scan_points = centred(scan, p.scan_normals, o.blob_radius_m);
+  return p;
+}
 
-  // Coarse: exhaustive search of the window on a decimated scan, each point scored in the field
-  // of the map points whose normals face its way (blobs in the field of blobs).
-  Eigen::Vector2d low = map_points.front();
-  Eigen::Vector2d high = map_points.front();
-  for (const auto& p : map_points) {
-    low = low.cwiseMin(p);
-    high = high.cwiseMax(p);
+// A likelihood field per normal direction bin (each map point in its bin and both neighbours),
+// and the last one of the blobs.
+std::vector<LikelihoodField> normal_fields(const PreparedMatch& p) {
+  Eigen::Vector2d low = p.map_points.front();
+  Eigen::Vector2d high = p.map_points.front();
+  for (const auto& point : p.map_points) {
+    low = low.cwiseMin(point);
+    high = high.cwiseMax(point);
   }
-  std::array<std::vector<Eigen::Vector2d>, kBins + 1> binned;  // the last: blobs
-  for (std::size_t i = 0; i < map_points.size(); ++i) {
-    if (map_normals[i].squaredNorm() < 0.5) {
-      binned[kBins].push_back(map_points[i]);
+  std::array<std::vector<Eigen::Vector2d>, kBins + 1> binned;
+  for (std::size_t i = 0; i < p.map_points.size(); ++i) {
+    if (p.map_normals[i].squaredNorm() < 0.5) {
+      binned[kBins].push_back(p.map_points[i]);
       continue;
     }
-    const int b = bin_of(map_normals[i]);
+    const int b = bin_of(p.map_normals[i]);
     for (const int d : {-1, 0, 1}) {
-      binned[static_cast<std::size_t>((b + d + kBins) % kBins)].push_back(map_points[i]);
+      binned[static_cast<std::size_t>((b + d + kBins) % kBins)].push_back(p.map_points[i]);
     }
   }
   std::vector<LikelihoodField> fields;
   fields.reserve(kBins + 1);
-  for (const auto& points : binned) fields.emplace_back(points, o.field_sigma_m, low, high);
+  for (const auto& points : binned) fields.emplace_back(points, p.o.field_sigma_m, low, high);
+  return fields;
+}
 
+// Coarse: exhaustive search of the window on a decimated scan, each point scored in the field
+// of the map points whose normals face its way (blobs in the field of blobs).
+Eigen::Vector3d coarse_search(const PreparedMatch& p) {
+  const SimpleScanMatcherOptions& o = p.o;
+  const std::vector<LikelihoodField> fields = normal_fields(p);
   std::vector<std::size_t> coarse;
-  const std::size_t stride = std::max<std::size_t>(1, scan_points.size() / kCoarsePoints);
-  for (std::size_t i = 0; i < scan_points.size(); i += stride) {
-    if (o.match_blobs || scan_normals[i].squaredNorm() > 0.5) coarse.push_back(i);
+  const std::size_t stride = std::max<std::size_t>(1, p.scan_points.size() / kCoarsePoints);
+  for (std::size_t i = 0; i < p.scan_points.size(); i += stride) {
+    if (o.match_blobs || p.scan_normals[i].squaredNorm() > 0.5) coarse.push_back(i);
   }
   const int steps_xy = static_cast<int>(std::floor(o.search_radius_m / o.coarse_step_m + 1e-9));
   const int steps_a =
       static_cast<int>(std::floor(o.search_angle_rad / o.coarse_angle_step_rad + 1e-9));
   double best_score = -1e300;
-  Eigen::Vector3d best = mean;
+  Eigen::Vector3d best = p.mean;
   std::vector<Eigen::Vector2d> rotated(coarse.size());
   std::vector<const LikelihoodField*> field_of(coarse.size());
   for (int ia = -steps_a; ia <= steps_a && !coarse.empty(); ++ia) {
-    const double angle = mean.z() + ia * o.coarse_angle_step_rad;
+    const double angle = p.mean.z() + ia * o.coarse_angle_step_rad;
     const Eigen::Rotation2Dd rotation(angle);
     for (std::size_t k = 0; k < coarse.size(); ++k) {
       const std::size_t i = coarse[k];
-      rotated[k] = rotation * scan_points[i];
-      const bool blob = scan_normals[i].squaredNorm() < 0.5;
+      rotated[k] = rotation * p.scan_points[i];
+      const bool blob = p.scan_normals[i].squaredNorm() < 0.5;
       field_of[k] =
-          &fields[blob ? kBins : static_cast<std::size_t>(bin_of(rotation * scan_normals[i]))];
+          &fields[blob ? kBins : static_cast<std::size_t>(bin_of(rotation * p.scan_normals[i]))];
     }
-    const double da = angle - mean.z();
+    const double da = angle - p.mean.z();
     const double angle_cost = 0.5 * da * da / (o.prior_sigma_rad * o.prior_sigma_rad);
     for (int iy = -steps_xy; iy <= steps_xy; ++iy) {
       for (int ix = -steps_xy; ix <= steps_xy; ++ix) {
         const Eigen::Vector2d offset(ix * o.coarse_step_m, iy * o.coarse_step_m);
-        const Eigen::Vector2d shift = mean.head<2>() + offset;
+        const Eigen::Vector2d shift = p.mean.head<2>() + offset;
         double sum = 0.0;
         for (std::size_t k = 0; k < rotated.size(); ++k) sum += field_of[k]->at(rotated[k] + shift);
         const double prior_cost =
@@ -273,64 +295,94 @@ PointScanMatch SimpleScanMatcher::match(const SensedPoints& map, const SensedPoi
       }
     }
   }
+  return best;
+}
 
-  // Fine: Gauss-Newton PL-ICP from the coarse optimum, with the same Gaussian prior; a scan
-  // point corresponds to the nearest map point within the gate whose normal is compatible.
-  const PointIndex index(map_points, o.icp_gate_m);
+// The nearest map point within the gate whose normal is compatible with the scan point's
+// (blobs only with blobs), or -1.
+std::ptrdiff_t correspondence(const PreparedMatch& p, const PointIndex& index,
+                              const Eigen::Vector2d& q, const Eigen::Vector2d& n_scan) {
+  const SimpleScanMatcherOptions& o = p.o;
+  std::ptrdiff_t j_best = -1;
+  double best_d2 = o.icp_gate_m * o.icp_gate_m;
+  index.for_neighbours(q, [&](std::size_t j) {
+    const double d2 = (p.map_points[j] - q).squaredNorm();
+    if (d2 > best_d2) return;
+    const Eigen::Vector2d& n_map = p.map_normals[j];
+    const bool map_blob = n_map.squaredNorm() < 0.5;
+    const bool scan_blob = n_scan.squaredNorm() < 0.5;
+    if (map_blob != scan_blob || (map_blob && !o.match_blobs) ||
+        (!map_blob && n_map.dot(n_scan) < o.min_normal_cosine)) {
+      return;
+    }
+    best_d2 = d2;
+    j_best = static_cast<std::ptrdiff_t>(j);
+  });
+  return j_best;
+}
+
+// One Gauss-Newton linearisation of the point-to-line (point-to-point for blobs) residuals at x.
+struct IcpSystem {
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();  // data term only
+  Eigen::Vector3d g = Eigen::Vector3d::Zero();  // with the prior's gradient
+  std::size_t matched = 0;
+  double squares = 0.0;
+};
+
+// `g_start`: the prior's gradient, which the data terms are added to.
+IcpSystem linearize(const PreparedMatch& p, const PointIndex& index, const Eigen::Vector3d& x,
+                    const Eigen::Vector3d& g_start) {
+  const double w_data = 1.0 / (p.o.range_noise_m * p.o.range_noise_m);
+  const Eigen::Rotation2Dd rotation(x.z());
+  IcpSystem system;
+  system.g = g_start;
+  for (std::size_t i = 0; i < p.scan_points.size(); ++i) {
+    const Eigen::Vector2d rp = rotation * p.scan_points[i];
+    const Eigen::Vector2d q = rp + x.head<2>();
+    const std::ptrdiff_t j_best = correspondence(p, index, q, rotation * p.scan_normals[i]);
+    if (j_best < 0) continue;
+    ++system.matched;
+    const auto j = static_cast<std::size_t>(j_best);
+    const Eigen::Vector2d d = q - p.map_points[j];
+    const auto add = [&](const Eigen::Vector2d& axis) {
+      const Eigen::Vector3d jac(axis.x(), axis.y(), axis.dot(perp(rp)));
+      const double r = axis.dot(d);
+      system.h += w_data * jac * jac.transpose();
+      system.g += w_data * jac * r;
+      system.squares += r * r;
+    };
+    if (p.map_normals[j].squaredNorm() > 0.5) {
+      add(p.map_normals[j]);
+    } else {
+      add(Eigen::Vector2d::UnitX());
+      add(Eigen::Vector2d::UnitY());
+    }
+  }
+  return system;
+}
+
+}  // namespace
+
+PointScanMatch SimpleScanMatcher::match(const SensedPoints& map, const SensedPoints& scan,
+                                        const std::optional<MatchPrior>& prior) const {
+  PointScanMatch result;
+  if (map.points.empty() || scan.points.empty()) return result;
+  const PreparedMatch p = prepare(map, scan, options_, prior);
+  const SimpleScanMatcherOptions& o = p.o;
+  const Eigen::Vector3d best = coarse_search(p);
+  // Fine: Gauss-Newton PL-ICP from the coarse optimum, with the same Gaussian prior.
+  const PointIndex index(p.map_points, o.icp_gate_m);
   Eigen::Vector3d x = best;
-  const double w_data = 1.0 / (o.range_noise_m * o.range_noise_m);
   const Eigen::Vector3d w_prior(1.0 / (o.prior_sigma_m * o.prior_sigma_m),
                                 1.0 / (o.prior_sigma_m * o.prior_sigma_m),
                                 1.0 / (o.prior_sigma_rad * o.prior_sigma_rad));
-  std::size_t matched = 0;
-  double squares = 0.0;
+  IcpSystem system;
   for (int iteration = 0; iteration <= o.icp_iterations; ++iteration) {
-    const Eigen::Rotation2Dd rotation(x.z());
-    Eigen::Matrix3d h = Eigen::Matrix3d::Zero();  // data term; the prior is added below
-    Eigen::Vector3d g = w_prior.cwiseProduct(x - mean);
-    matched = 0;
-    squares = 0.0;
-    for (std::size_t i = 0; i < scan_points.size(); ++i) {
-      const Eigen::Vector2d rp = rotation * scan_points[i];
-      const Eigen::Vector2d q = rp + x.head<2>();
-      const Eigen::Vector2d n_scan = rotation * scan_normals[i];
-      std::ptrdiff_t j_best = -1;
-      double best_d2 = o.icp_gate_m * o.icp_gate_m;
-      index.for_neighbours(q, [&](std::size_t j) {
-        const double d2 = (map_points[j] - q).squaredNorm();
-        if (d2 > best_d2) return;
-        const Eigen::Vector2d& n_map = map_normals[j];
-        const bool map_blob = n_map.squaredNorm() < 0.5;
-        const bool scan_blob = n_scan.squaredNorm() < 0.5;
-        if (map_blob != scan_blob || (map_blob && !o.match_blobs) ||
-            (!map_blob && n_map.dot(n_scan) < o.min_normal_cosine)) {
-          return;
-        }
-        best_d2 = d2;
-        j_best = static_cast<std::ptrdiff_t>(j);
-      });
-      if (j_best < 0) continue;
-      ++matched;
-      const auto j = static_cast<std::size_t>(j_best);
-      const Eigen::Vector2d d = q - map_points[j];
-      const auto add = [&](const Eigen::Vector2d& axis) {
-        const Eigen::Vector3d jac(axis.x(), axis.y(), axis.dot(perp(rp)));
-        const double r = axis.dot(d);
-        h += w_data * jac * jac.transpose();
-        g += w_data * jac * r;
-        squares += r * r;
-      };
-      if (map_normals[j].squaredNorm() > 0.5) {
-        add(map_normals[j]);
-      } else {
-        add(Eigen::Vector2d::UnitX());
-        add(Eigen::Vector2d::UnitY());
-      }
-    }
-    result.information = h;
+    system = linearize(p, index, x, w_prior.cwiseProduct(x - p.mean));
+    result.information = system.h;
     if (iteration == o.icp_iterations) break;
-    h += Eigen::Matrix3d(w_prior.asDiagonal());
-    const Eigen::Vector3d step = -h.ldlt().solve(g);
+    const Eigen::Matrix3d h = system.h + Eigen::Matrix3d(w_prior.asDiagonal());
+    const Eigen::Vector3d step = -h.ldlt().solve(system.g);
     const Eigen::Vector3d before = x;
     x += step;
     // Local refinement only (see the header): clamp to the trust region about the coarse optimum.
@@ -341,11 +393,12 @@ PointScanMatch SimpleScanMatcher::match(const SensedPoints& map, const SensedPoi
                        best.z() + 1.5 * o.coarse_angle_step_rad);
     if ((x - before).head<2>().norm() < 1e-6 && std::abs(x.z() - before.z()) < 1e-7) break;
   }
-  result.matched = matched;
-  result.rms_m = matched > 0 ? std::sqrt(squares / static_cast<double>(matched)) : 0.0;
-  result.accepted = matched >= o.min_matched_points &&
-                    static_cast<double>(matched) >=
-                        o.min_matched_fraction * static_cast<double>(scan_points.size());
+  result.matched = system.matched;
+  result.rms_m =
+      system.matched > 0 ? std::sqrt(system.squares / static_cast<double>(system.matched)) : 0.0;
+  result.accepted = system.matched >= o.min_matched_points &&
+                    static_cast<double>(system.matched) >=
+                        o.min_matched_fraction * static_cast<double>(p.scan_points.size());
   if (result.accepted) {
     result.correction = Pose2(x.x(), x.y(), x.z());
   } else {

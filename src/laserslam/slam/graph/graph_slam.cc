@@ -35,6 +35,15 @@ struct SearchPair {
 
 }  // namespace
 
+double drift_path_m(double node_path_m, double submap_path_m, const std::vector<PathTie>& ties) {
+  double path = std::abs(node_path_m - submap_path_m);
+  for (const PathTie& tie : ties) {
+    if (tie.node_path_m > node_path_m) continue;
+    path = std::min(path, node_path_m - tie.node_path_m + std::abs(tie.submap_path_m - submap_path_m));
+  }
+  return path;
+}
+
 void GraphSlamOptions::validate() const {
   validate_nested(loop_closure, "loop_closure");
   require(optimize_every_n_nodes >= 1, "optimize_every_n_nodes", "must be >= 1");
@@ -56,7 +65,7 @@ struct GraphSlam::Job {
   std::vector<NodeConstraint> node_constraints;
   GraphPoses poses;
   std::vector<double> path_m;
-  double tied_path_m = 0.0;
+  std::vector<PathTie> ties;
   std::vector<std::size_t> search_nodes;
   int iterations = 10;
 };
@@ -134,9 +143,10 @@ class GraphSlam::Worker {
       if (near.size() > o.max_candidates_per_node) near.resize(o.max_candidates_per_node);
       for (const auto& [distance, s] : near) {
         // The node can have drifted from the submap by what the front end gathers over the path
-        // between them, or since the last closure tied its part of the graph to older parts.
-        const double path = std::min(job.path_m[j] - job.path_m[job.submaps[s].last_node],
-                                     job.path_m[j] - job.tied_path_m);
+        // between them, the shortest through a closure already taken (a tie to a recent submap
+        // does not shorten the way back to an old one).
+        const double path = drift_path_m(job.path_m[j], job.path_m[job.submaps[s].last_node],
+                                         job.ties);
         const Pose2 relative = Pose2::between(job.poses.submaps[s], node);
         pairs.push_back({j, s, job.submaps[s].submap->local_pose() * relative,
                          o.window_after(std::max(path, 0.0))});
@@ -296,7 +306,7 @@ GraphSlam::Job GraphSlam::make_job(std::vector<std::size_t> search_nodes) const 
   job.node_constraints = node_constraints_;
   job.poses = poses_;
   job.path_m = path_m_;
-  job.tied_path_m = tied_path_m_;
+  job.ties = ties_;
   job.search_nodes = std::move(search_nodes);
   job.iterations = options_.solve.max_iterations;
   return job;
@@ -308,7 +318,7 @@ void GraphSlam::apply(JobResult result) {
     submap_constraints_.push_back(closure);
     closures_.push_back({closure.node, closure.submap, nodes_[closure.node]->timestamp_s,
                          closure.relative, closure.score, 1.0});
-    tied_path_m_ = std::max(tied_path_m_, path_m_[closure.node]);
+    ties_.push_back({path_m_[closure.node], path_m_[submaps_[closure.submap].last_node]});
   }
   for (std::size_t i = 0; i < result.solution.loop_weights.size() && i < closures_.size(); ++i) {
     closures_[i].weight = result.solution.loop_weights[i];

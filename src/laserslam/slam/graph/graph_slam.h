@@ -66,6 +66,18 @@ struct LoopClosureEvent {
   double weight = 1.0;
 };
 
+// A loop closure as a shortcut along the trajectory: the node at `node_path_m` was tied to the
+// submap whose last node lies at `submap_path_m`. How far a node can have drifted from a submap
+// is bounded by the path between them, through at most one such shortcut.
+struct PathTie {
+  double node_path_m = 0.0;
+  double submap_path_m = 0.0;
+};
+
+// The path between a node and a submap (at the given path lengths) along the trajectory, or
+// back to a tie, across it and on to the submap, whichever is shorter.
+double drift_path_m(double node_path_m, double submap_path_m, const std::vector<PathTie>& ties);
+
 struct GraphSlamStatistics {
   std::size_t nodes = 0;
   std::size_t submaps = 0;
@@ -127,7 +139,7 @@ class GraphSlam {
   std::vector<NodeConstraint> node_constraints_;
   GraphPoses poses_;
   std::vector<double> path_m_;  // path length along the local trajectory at each node
-  double tied_path_m_ = 0.0;    // path at the latest node tied to an older part by a closure
+  std::vector<PathTie> ties_;   // the closures taken, as shortcuts between path lengths
   Pose2 local_to_global_;       // from the latest solution
   std::vector<std::size_t> unsearched_;
   std::vector<LoopClosureEvent> closures_;
