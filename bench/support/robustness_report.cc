@@ -142,7 +142,8 @@ Metrics summary(const std::vector<Finished>& all) {
     }
     for (const auto& [key, value] : f.outcome.values()) {
       if (key.ends_with("_m") || key.ends_with("_deg") || key.ends_with("_s") || key == "passed") {
-        std::visit([&](const auto& v) { metrics.set(f.run.id + "_" + key, v); }, value);
+        const std::string name = f.run.id + "_" + key;
+        std::visit([&](const auto& v) { metrics.set(name, v); }, value);
       }
     }
     metrics.set(f.run.id + "_cpu_s", f.cpu_s);

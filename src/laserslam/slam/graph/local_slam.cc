@@ -20,6 +20,7 @@ void LocalSlamOptions::validate() const {
   require_non_negative(no_odometry_linear_window_m, "no_odometry_linear_window_m");
   require_in_range(no_odometry_angular_window_rad, 0.0, 3.15, "no_odometry_angular_window_rad");
   require_in_range(min_match_score, 0.0, 1.0, "min_match_score");
+  require_in_range(second_hypothesis_window_share, 0.0, 10.0, "second_hypothesis_window_share");
 }
 
 LocalSlam::LocalSlam(const LocalSlamOptions& options, const ScanMapOptions& map,
@@ -52,6 +53,24 @@ SearchWindow LocalSlam::window_for(const Pose2& predicted_motion) const {
                                                         options_.search_angular_per_m * distance)};
 }
 
+ScanMatch LocalSlam::match_prediction(const std::vector<Eigen::Vector2d>& points,
+                                     const Pose2& motion, double timestamp_s) const {
+  const Submap* submap = submaps_.matching_submap();
+  const SearchWindow window = window_for(motion);
+  ScanMatch match = matcher_.match(submap->field(), points, *last_pose_ * motion, window);
+  if (motion_ != MotionSource::kOdometry || !options_.second_hypothesis) return match;
+  const Pose2 steady = velocity_.step(timestamp_s);
+  const Pose2 apart = Pose2::between(motion, steady);
+  const double share = options_.second_hypothesis_window_share;
+  if (apart.translation().norm() <= share * window.linear_m &&
+      std::abs(apart.theta()) <= share * window.angular_rad) {
+    return match;
+  }
+  ScanMatch other = matcher_.match(submap->field(), points, *last_pose_ * steady, window);
+  const bool other_better = other.valid && (!match.valid || other.score > match.score);
+  return other_better ? other : match;
+}
+
 LocalScan LocalSlam::add_scan(const LaserScan& scan, const std::optional<Pose2>& odometry) {
   ++scans_;
   const bool with_odometry = motion_ == MotionSource::kOdometry;
@@ -72,8 +91,7 @@ LocalScan LocalSlam::add_scan(const LaserScan& scan, const std::optional<Pose2>&
                              : velocity_.step(scan.timestamp_s);
     const Pose2 predicted = *last_pose_ * motion;
     result.local_pose = predicted;
-    const Submap* submap = submaps_.matching_submap();
-    const ScanMatch match = matcher_.match(submap->field(), points, predicted, window_for(motion));
+    const ScanMatch match = match_prediction(points, motion, scan.timestamp_s);
     if (match.valid && match.score >= options_.min_match_score) {
       result.local_pose = match.pose;
       result.matched = true;

@@ -45,6 +45,11 @@ struct LocalSlamOptions {
   double no_odometry_angular_window_rad = 0.35;
   // Matches scoring below this (mean end-point likelihood in [0, 1]) keep the prediction.
   double min_match_score = 0.15;
+  // Odometry can stall and then catch up in one jump (a wheel slipping in a fast turn): when
+  // the constant-velocity prediction lies outside this share of the odometry prediction's
+  // window, the scan is matched from both and the better match is kept.
+  bool second_hypothesis = true;
+  double second_hypothesis_window_share = 0.5;
 
   template <typename Visitor>
   void visit(Visitor& v) {
@@ -60,6 +65,8 @@ struct LocalSlamOptions {
     v("no_odometry_linear_window_m", no_odometry_linear_window_m);
     v("no_odometry_angular_window_rad", no_odometry_angular_window_rad);
     v("min_match_score", min_match_score);
+    v("second_hypothesis", second_hypothesis);
+    v("second_hypothesis_window_share", second_hypothesis_window_share);
   }
   void validate() const;
 };
@@ -117,6 +124,8 @@ class LocalSlam {
 
  private:
   SearchWindow window_for(const Pose2& predicted_motion) const;
+  ScanMatch match_prediction(const std::vector<Eigen::Vector2d>& points, const Pose2& motion,
+                             double timestamp_s) const;
   std::optional<LocalNode> make_node(const LaserScan& scan, const std::optional<Pose2>& odometry,
                                      const Pose2& pose, std::vector<Eigen::Vector2d> points,
                                      const Eigen::Matrix3d& information);
