@@ -39,7 +39,8 @@ double drift_path_m(double node_path_m, double submap_path_m, const std::vector<
   double path = std::abs(node_path_m - submap_path_m);
   for (const PathTie& tie : ties) {
     if (tie.node_path_m > node_path_m) continue;
-    path = std::min(path, node_path_m - tie.node_path_m + std::abs(tie.submap_path_m - submap_path_m));
+    path =
+        std::min(path, node_path_m - tie.node_path_m + std::abs(tie.submap_path_m - submap_path_m));
   }
   return path;
 }
@@ -145,8 +146,8 @@ class GraphSlam::Worker {
         // The node can have drifted from the submap by what the front end gathers over the path
         // between them, the shortest through a closure already taken (a tie to a recent submap
         // does not shorten the way back to an old one).
-        const double path = drift_path_m(job.path_m[j], job.path_m[job.submaps[s].last_node],
-                                         job.ties);
+        const double path =
+            drift_path_m(job.path_m[j], job.path_m[job.submaps[s].last_node], job.ties);
         const Pose2 relative = Pose2::between(job.poses.submaps[s], node);
         pairs.push_back({j, s, job.submaps[s].submap->local_pose() * relative,
                          o.window_after(std::max(path, 0.0))});

@@ -54,7 +54,7 @@ SearchWindow LocalSlam::window_for(const Pose2& predicted_motion) const {
 }
 
 ScanMatch LocalSlam::match_prediction(const std::vector<Eigen::Vector2d>& points,
-                                     const Pose2& motion, double timestamp_s) const {
+                                      const Pose2& motion, double timestamp_s) const {
   const Submap* submap = submaps_.matching_submap();
   const SearchWindow window = window_for(motion);
   ScanMatch match = matcher_.match(submap->field(), points, *last_pose_ * motion, window);
