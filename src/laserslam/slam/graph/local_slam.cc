@@ -21,6 +21,7 @@ void LocalSlamOptions::validate() const {
   require_in_range(no_odometry_angular_window_rad, 0.0, 3.15, "no_odometry_angular_window_rad");
   require_in_range(min_match_score, 0.0, 1.0, "min_match_score");
   require_in_range(second_hypothesis_window_share, 0.0, 10.0, "second_hypothesis_window_share");
+  require_in_range(second_hypothesis_min_gain, 0.0, 1.0, "second_hypothesis_min_gain");
 }
 
 LocalSlam::LocalSlam(const LocalSlamOptions& options, const ScanMapOptions& map,
@@ -67,7 +68,9 @@ ScanMatch LocalSlam::match_prediction(const std::vector<Eigen::Vector2d>& points
     return match;
   }
   ScanMatch other = matcher_.match(submap->field(), points, *last_pose_ * steady, window);
-  const bool other_better = other.valid && (!match.valid || other.score > match.score);
+  const bool other_better =
+      other.valid &&
+      (!match.valid || other.score > match.score + options_.second_hypothesis_min_gain);
   return other_better ? other : match;
 }
 

@@ -47,9 +47,11 @@ struct LocalSlamOptions {
   double min_match_score = 0.15;
   // Odometry can stall and then catch up in one jump (a wheel slipping in a fast turn): when
   // the constant-velocity prediction lies outside this share of the odometry prediction's
-  // window, the scan is matched from both and the better match is kept.
+  // window, the scan is matched from both, and the constant-velocity match is kept when it
+  // scores this much more (the odometry's is trusted otherwise: it is right far more often).
   bool second_hypothesis = true;
   double second_hypothesis_window_share = 0.5;
+  double second_hypothesis_min_gain = 0.3;
 
   template <typename Visitor>
   void visit(Visitor& v) {
@@ -67,6 +69,7 @@ struct LocalSlamOptions {
     v("min_match_score", min_match_score);
     v("second_hypothesis", second_hypothesis);
     v("second_hypothesis_window_share", second_hypothesis_window_share);
+    v("second_hypothesis_min_gain", second_hypothesis_min_gain);
   }
   void validate() const;
 };
