@@ -3,7 +3,7 @@ laserslam_module(common DEPS Eigen3::Eigen)
 laserslam_module(geometry DEPS laserslam_common Eigen3::Eigen)
 laserslam_module(sensors DEPS laserslam_geometry)
 laserslam_module(io DEPS laserslam_sensors yaml-cpp nlohmann_json::nlohmann_json PNG::PNG ZLIB::ZLIB
-                 BZip2::BZip2 PkgConfig::LZ4)
+                 BZip2::BZip2 PkgConfig::LZ4 PkgConfig::ZSTD PkgConfig::SQLITE3)
 laserslam_module(sim DEPS laserslam_io laserslam_sensors)
 laserslam_module(eval DEPS laserslam_io laserslam_geometry)
 laserslam_module(grid DEPS laserslam_io laserslam_sensors)

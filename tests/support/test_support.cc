@@ -34,6 +34,14 @@ std::optional<std::filesystem::path> datasets_dir() {
   return std::nullopt;
 }
 
+std::optional<std::filesystem::path> dataset_directory(const std::string& relative_path) {
+  const auto dir = datasets_dir();
+  if (!dir) return std::nullopt;
+  const auto path = *dir / relative_path;
+  if (!std::filesystem::is_directory(path)) return std::nullopt;
+  return path;
+}
+
 std::optional<std::filesystem::path> dataset_file(const std::string& relative_path) {
   const auto dir = datasets_dir();
   if (!dir) return std::nullopt;

@@ -17,6 +17,17 @@ std::optional<std::filesystem::path> datasets_dir();
 // macro below) when the datasets folder or the file is absent.
 std::optional<std::filesystem::path> dataset_file(const std::string& relative_path);
 
+// The same for a folder of the datasets (a rosbag2 bag, a test suite).
+std::optional<std::filesystem::path> dataset_directory(const std::string& relative_path);
+
+#define LASERSLAM_REQUIRE_DATASET_DIRECTORY(variable, relative_path)                       \
+  const auto variable##_optional = ::laserslam::testing::dataset_directory(relative_path); \
+  if (!variable##_optional) {                                                              \
+    GTEST_SKIP() << "dataset folder " << (relative_path)                                   \
+                 << " not found (../shared/datasets absent); skipping real-data test";     \
+  }                                                                                        \
+  const std::filesystem::path variable = *variable##_optional
+
 #define LASERSLAM_REQUIRE_DATASET(variable, relative_path)                             \
   const auto variable##_optional = ::laserslam::testing::dataset_file(relative_path);  \
   if (!variable##_optional) {                                                          \

@@ -2,10 +2,13 @@
 
 #include <bzlib.h>
 #include <lz4frame.h>
+#include <zstd.h>
+#include <zstd_errors.h>
 
 #include <climits>
 #include <cstring>
 #include <memory>
+#include <stdexcept>
 
 namespace laserslam {
 namespace {
@@ -62,35 +65,69 @@ std::string lz4_decompress(std::string_view data, std::vector<char>& out) {
   return {};
 }
 
+std::string zstd_decompress(std::string_view data, std::vector<char>& out) {
+  const std::size_t size = ZSTD_decompress(out.data(), out.size(), data.data(), data.size());
+  if (ZSTD_isError(size) != 0U) {
+    if (ZSTD_getErrorCode(size) == ZSTD_error_dstSize_tooSmall)
+      return "zstd data decompresses to more than the chunk's declared size";
+    return std::string("zstd data corrupt (") + ZSTD_getErrorName(size) + ")";
+  }
+  if (size != out.size()) {
+    return "zstd data decompresses to " + std::to_string(size) + " bytes, the chunk declares " +
+           std::to_string(out.size());
+  }
+  return {};
+}
+
+std::string copy_uncompressed(std::string_view data, std::vector<char>& out) {
+  if (data.size() != out.size()) {
+    return "uncompressed chunk holds " + std::to_string(data.size()) + " bytes, its header " +
+           "declares " + std::to_string(out.size());
+  }
+  if (!data.empty()) std::memcpy(out.data(), data.data(), data.size());
+  return {};
+}
+
+std::string bz2_decompress(std::string_view data, std::vector<char>& out) {
+  if (data.size() > UINT_MAX || out.size() > UINT_MAX) return "bz2 chunk too large";
+  auto out_size = static_cast<unsigned>(out.size());
+  // bzlib takes non-const pointers but does not write through the source.
+  const int status =
+      BZ2_bzBuffToBuffDecompress(out.data(), &out_size, const_cast<char*>(data.data()),
+                                 static_cast<unsigned>(data.size()), 0, 0);
+  if (status != BZ_OK) return bz2_problem(status);
+  if (out_size != out.size()) {
+    return "bz2 data decompresses to " + std::to_string(out_size) + " bytes, the chunk declares " +
+           std::to_string(out.size());
+  }
+  return {};
+}
+
 }  // namespace
 
-std::string decompress_chunk(std::string_view compression, std::string_view data,
-                             std::size_t uncompressed_size, std::vector<char>& out) {
+std::string decompress_chunk(ChunkContainer container, std::string_view compression,
+                             std::string_view data, std::size_t uncompressed_size,
+                             std::vector<char>& out) {
   out.resize(uncompressed_size);
-  if (compression == "none") {
-    if (data.size() != uncompressed_size) {
-      return "uncompressed chunk holds " + std::to_string(data.size()) + " bytes, its header " +
-             "declares " + std::to_string(uncompressed_size);
-    }
-    if (!data.empty()) std::memcpy(out.data(), data.data(), data.size());
-    return {};
+  if (container == ChunkContainer::kRosBag) {
+    if (compression == "none") return copy_uncompressed(data, out);
+    if (compression == "bz2") return bz2_decompress(data, out);
+    if (compression == "lz4") return lz4_decompress(data, out);
+    return "unknown compression '" + std::string(compression) + "' (expected none, bz2 or lz4)";
   }
-  if (compression == "bz2") {
-    if (data.size() > UINT_MAX || uncompressed_size > UINT_MAX) return "bz2 chunk too large";
-    auto out_size = static_cast<unsigned>(uncompressed_size);
-    // bzlib takes non-const pointers but does not write through the source.
-    const int status =
-        BZ2_bzBuffToBuffDecompress(out.data(), &out_size, const_cast<char*>(data.data()),
-                                   static_cast<unsigned>(data.size()), 0, 0);
-    if (status != BZ_OK) return bz2_problem(status);
-    if (out_size != uncompressed_size) {
-      return "bz2 data decompresses to " + std::to_string(out_size) +
-             " bytes, the chunk declares " + std::to_string(uncompressed_size);
-    }
-    return {};
-  }
+  if (compression.empty()) return copy_uncompressed(data, out);
+  if (compression == "zstd") return zstd_decompress(data, out);
   if (compression == "lz4") return lz4_decompress(data, out);
-  return "unknown compression '" + std::string(compression) + "' (expected none, bz2 or lz4)";
+  return "unknown compression '" + std::string(compression) +
+         "' (expected \"\" (none), lz4 or zstd)";
+}
+
+std::string zstd_compress(std::string_view data, int level) {
+  std::string out(ZSTD_compressBound(data.size()), '\0');
+  const std::size_t size = ZSTD_compress(out.data(), out.size(), data.data(), data.size(), level);
+  if (ZSTD_isError(size) != 0U) throw std::runtime_error(ZSTD_getErrorName(size));
+  out.resize(size);
+  return out;
 }
 
 }  // namespace laserslam

@@ -271,8 +271,8 @@ std::vector<BagMessageRecord> BagFile::read_chunk(const BagChunkInfo& info,
     fail(info.position, "chunk",
          "declared size " + std::to_string(uncompressed_size) + " is absurd");
   }
-  if (const std::string problem =
-          decompress_chunk(*compression, chunk.data, uncompressed_size, buffer);
+  if (const std::string problem = decompress_chunk(ChunkContainer::kRosBag, *compression,
+                                                   chunk.data, uncompressed_size, buffer);
       !problem.empty()) {
     fail(info.position, "chunk", problem);
   }
