@@ -22,12 +22,63 @@ void LogTopicArguments::add_to(CLI::App& command) {
                      "Bag topic of the nav_msgs/Odometry to read (default: the only one, else tf)");
   command.add_option("--imu-topic", imu_topic,
                      "Bag topic of the sensor_msgs/Imu to read (default: the only one)");
+  command.add_option("--gps-topic", gps_topic,
+                     "Bag topic of the sensor_msgs/NavSatFix to read (default: the only one)");
+  command.add_option("--odom-frame", odom_frame,
+                     "tf frame of the odometry origin, for odometry from tf (default: odom)");
+  command.add_option("--base-frame", base_frame,
+                     "tf frame of the robot base the laser is mounted on (default: base_link)");
 }
 
 void LogTopicArguments::apply(LogSourceOptions& options) const {
   if (!scan_topic.empty()) options.scan_topic = scan_topic;
   if (!odom_topic.empty()) options.odom_topic = odom_topic;
   if (!imu_topic.empty()) options.imu_topic = imu_topic;
+  if (!gps_topic.empty()) options.gps_topic = gps_topic;
+  if (!odom_frame.empty()) options.bag.odom_frame = odom_frame;
+  if (!base_frame.empty()) options.bag.base_frame = base_frame;
+}
+
+LogSourceOptions LogTopicArguments::options() const {
+  LogSourceOptions options;
+  apply(options);
+  return options;
+}
+
+namespace {
+
+class WarningReporter : public MeasurementSource {
+ public:
+  explicit WarningReporter(std::unique_ptr<MeasurementSource> source)
+      : source_(std::move(source)) {}
+  std::optional<Measurement> next() override {
+    auto measurement = source_->next();
+    if (!measurement && !reported_) {
+      reported_ = true;
+      if (const auto* bag = dynamic_cast<const BagSource*>(source_.get())) {
+        for (const auto& warning : bag->statistics().warnings)
+          std::fprintf(stderr, "laserslam: warning: %s\n", warning.c_str());
+      }
+    }
+    return measurement;
+  }
+  double fraction_consumed() const override { return source_->fraction_consumed(); }
+  std::string name() const override { return source_->name(); }
+
+ private:
+  std::unique_ptr<MeasurementSource> source_;
+  bool reported_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<MeasurementSource> open_command_log(const std::string& path,
+                                                    const LogSourceOptions& options) {
+  return std::make_unique<WarningReporter>(open_log(path, options));
+}
+
+std::string log_help(const std::string& purpose) {
+  return purpose + ": " + kLogFormats;
 }
 
 CLI::App& experiment_command(CLI::App& app) {

@@ -50,17 +50,30 @@ struct ConfigArguments {
   }
 };
 
-// --scan-topic, --odom-topic, --imu-topic: the bag topics to read, shared by every command that
-// reads a log (empty: the one topic of each type).
+// --scan-topic, --odom-topic, --imu-topic, --gps-topic, --odom-frame, --base-frame: the bag
+// topics and tf frames to read, shared by every command that reads a log (empty: the one topic of
+// each type, and the options' frames).
 struct LogTopicArguments {
   std::string scan_topic;
   std::string odom_topic;
   std::string imu_topic;
+  std::string gps_topic;
+  std::string odom_frame;
+  std::string base_frame;
 
   void add_to(CLI::App& command);
   // Sets the topics given on the command line (others keep the options' values).
   void apply(LogSourceOptions& options) const;
+  LogSourceOptions options() const;
 };
+
+// open_log for a command: the same source, which prints the log's warnings (a bag cut off while
+// recording, read up to its last whole record) on stderr when its end is reached.
+std::unique_ptr<MeasurementSource> open_command_log(const std::string& path,
+                                                    const LogSourceOptions& options);
+
+// The help text of a --log option: what the log is for, and the formats read (kLogFormats).
+std::string log_help(const std::string& purpose);
 
 // Progress on stderr when it is a terminal (scans done / total, rate, ETA); silent when piped.
 class ProgressReporter {

@@ -23,6 +23,7 @@ struct FastSlamArguments {
   bool skip_bad_lines = false;
   bool quiet = false;
   ConfigArguments config;
+  LogTopicArguments topics;
 };
 
 }  // namespace
@@ -33,8 +34,9 @@ void add_fastslam_command(CLI::App& app) {
       "fastslam",
       "FastSLAM over curvature-scale-space corners and poles: trajectory.tum, landmarks.json, "
       "map.png, metrics.json");
-  command->add_option("--log", arguments->log, "Laser log with odometry (CARMEN, plain or .gz)")
+  command->add_option("--log", arguments->log, log_help("Laser log with odometry"))
       ->required();
+  arguments->topics.add_to(*command);
   command->add_option("--out", arguments->out, "Output folder")->required();
   command->add_option("--scenario", arguments->scenario,
                       "The log was simulated in this scenario: report the landmark map's errors "
@@ -69,9 +71,9 @@ void add_fastslam_command(CLI::App& app) {
       const ScenarioOptions scenario = scenario_defaults(arguments->scenario);
       truth = landmark_truth(scenario_world(scenario)->world(), scenario.laser_mount.z_m);
     }
-    LogSourceOptions log_options;
+    LogSourceOptions log_options = arguments->topics.options();
     log_options.carmen.skip_bad_lines = arguments->skip_bad_lines;
-    auto source = open_log(arguments->log, log_options);
+    auto source = open_command_log(arguments->log, log_options);
     const OutputDirectory output_directory(arguments->out);
     ProgressReporter progress("fastslam", "scans", !arguments->quiet);
     const FastSlamJobResult result =

@@ -22,6 +22,7 @@ struct HeadSlamArguments {
   std::size_t threads = 0;
   bool quiet = false;
   ConfigArguments config;
+  LogTopicArguments topics;
 };
 
 }  // namespace
@@ -32,7 +33,8 @@ void add_headslam_command(CLI::App& app) {
       "headslam",
       "Helmet SLAM for a walking person (laser + IMU on the head): map.pgm/yaml/png, "
       "trajectory.tum, markers.csv, marker_errors.png, metrics.json");
-  command->add_option("--log", arguments->log, "Laser log (CARMEN, plain or .gz)")->required();
+  command->add_option("--log", arguments->log, log_help("Laser log"))->required();
+  arguments->topics.add_to(*command);
   command
       ->add_option("--imu", arguments->imu,
                    "IMU log (CARMEN IMU lines with orientation, plain or .gz)")
@@ -56,8 +58,8 @@ void add_headslam_command(CLI::App& app) {
     if (particles->count() > 0) options.slam.particles = arguments->particles;
     if (threads->count() > 0) options.slam.threads = arguments->threads;
     options.validate();
-    auto laser = open_log(arguments->log);
-    auto imu = open_log(arguments->imu);
+    auto laser = open_command_log(arguments->log, arguments->topics.options());
+    auto imu = open_command_log(arguments->imu, arguments->topics.options());
     std::vector<ReferenceMarker> markers;
     if (!arguments->markers.empty()) markers = read_markers(arguments->markers);
     const OutputDirectory output_directory(arguments->out);

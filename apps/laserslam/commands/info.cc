@@ -18,7 +18,24 @@ struct InfoArguments {
   LogTopicArguments topics;
 };
 
-void print_bag(const BagReader& bag) {
+// ns since the epoch as seconds with all nine decimals (rosbag2 prints them so).
+std::string seconds_ns(std::uint64_t ns) {
+  char text[48];
+  std::snprintf(text, sizeof(text), "%llu.%09llu",
+                static_cast<unsigned long long>(ns / 1000000000ULL),
+                static_cast<unsigned long long>(ns % 1000000000ULL));
+  return text;
+}
+
+void print_bag(const BagSource& bag) {
+  std::size_t messages = 0;
+  for (const auto& topic : bag.topics()) messages += topic.messages;
+  std::printf("bag messages: %zu\n", messages);
+  if (const auto range = bag.time_range_ns()) {
+    std::printf("bag start: %s s\nbag end: %s s\nbag duration: %s s\n",
+                seconds_ns(range->first).c_str(), seconds_ns(range->second).c_str(),
+                seconds_ns(range->second - range->first).c_str());
+  }
   std::printf("bag topics:\n");
   for (const auto& topic : bag.topics()) {
     std::printf("  %-24s %-28s %8zu messages%s%s\n", topic.topic.c_str(), topic.type.c_str(),
@@ -27,6 +44,8 @@ void print_bag(const BagReader& bag) {
   }
   const auto& stats = bag.statistics();
   std::printf("odometry from: %s\n", stats.odometry_source.c_str());
+  for (const auto& warning : stats.warnings)
+    std::fprintf(stderr, "laserslam: warning: %s\n", warning.c_str());
   if (stats.scans_without_odometry > 0) {
     std::printf("warning: %zu scans have no odometry within the gap\n",
                 stats.scans_without_odometry);
@@ -80,7 +99,7 @@ void add_info_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand("info",
                                          "Message counts, duration, scan geometry and "
                                          "odometry path length of a log");
-  command->add_option("--log", arguments->log, "Laser log (CARMEN, plain or .gz, or ROS 1 bag)")
+  command->add_option("--log", arguments->log, log_help("Laser log"))
       ->required();
   command->add_flag("--skip-bad-lines", arguments->skip_bad_lines,
                     "Count malformed lines and go on instead of stopping");
@@ -98,7 +117,7 @@ void add_info_command(CLI::App& app) {
       std::cout << summary.metrics().to_json();
     } else {
       print_summary(summary, dynamic_cast<const CarmenReader*>(source.get()));
-      if (const auto* bag = dynamic_cast<const BagReader*>(source.get())) print_bag(*bag);
+      if (const auto* bag = dynamic_cast<const BagSource*>(source.get())) print_bag(*bag);
     }
   });
 }

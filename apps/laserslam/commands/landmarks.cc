@@ -17,6 +17,7 @@ struct LandmarksArguments {
   bool skip_bad_lines = false;
   bool quiet = false;
   ConfigArguments config;
+  LogTopicArguments topics;
 };
 
 }  // namespace
@@ -27,7 +28,8 @@ void add_landmarks_command(CLI::App& app) {
       "landmarks",
       "Extract curvature-scale-space corners and poles from every scan: a summary, and with "
       "--out landmarks.csv and metrics.json");
-  command->add_option("--log", arguments->log, "Laser log (CARMEN, plain or .gz)")->required();
+  command->add_option("--log", arguments->log, log_help("Laser log"))->required();
+  arguments->topics.add_to(*command);
   command->add_option("--out", arguments->out, "Output folder (landmarks.csv, metrics.json)");
   command->add_flag("--skip-bad-lines", arguments->skip_bad_lines,
                     "Count malformed lines and go on instead of stopping");
@@ -35,9 +37,9 @@ void add_landmarks_command(CLI::App& app) {
   arguments->config.add_to(*command);
   command->callback([arguments] {
     const auto options = arguments->config.load(LandmarkExtractorOptions{});
-    LogSourceOptions log_options;
+    LogSourceOptions log_options = arguments->topics.options();
     log_options.carmen.skip_bad_lines = arguments->skip_bad_lines;
-    auto source = open_log(arguments->log, log_options);
+    auto source = open_command_log(arguments->log, log_options);
     std::optional<OutputDirectory> output_directory;
     if (!arguments->out.empty()) output_directory.emplace(arguments->out);
     ProgressReporter progress("landmarks", "scans", !arguments->quiet);

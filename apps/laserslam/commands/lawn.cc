@@ -40,6 +40,8 @@ struct LawnArguments {
   bool refine = false;
   bool quiet = false;
   ConfigArguments config;
+  std::string log;  // instead of --input: one log of any format with scans, GPS and IMU
+  LogTopicArguments topics;
 };
 
 struct ExperimentArguments {
@@ -53,10 +55,14 @@ void add_lawn_command(CLI::App& app) {
   auto arguments = std::make_shared<LawnArguments>();
   CLI::App* command = app.add_subcommand(
       "lawn", "Lawn mapping with 3D perception: layered map, objects with sizes (objects.json)");
+  CLI::Option* input = command->add_option(
+      "--input", arguments->input, "Folder with laser.log (scans + GIMBAL), gps.log, imu.log");
   command
-      ->add_option("--input", arguments->input,
-                   "Folder with laser.log (scans + GIMBAL), gps.log, imu.log")
-      ->required();
+      ->add_option("--log", arguments->log,
+                   log_help("Instead of --input, one log with scans, GPS and IMU (a bag's scans "
+                            "carry no tilt: use with --level-only)"))
+      ->excludes(input);
+  arguments->topics.add_to(*command);
   command->add_option("--out", arguments->out, "Output folder")->required();
   command->add_flag("--level-only", arguments->level_only,
                     "Level scans only (2D mapping; same as --set job.use_tilted_scans=false)");
@@ -70,11 +76,17 @@ void add_lawn_command(CLI::App& app) {
     options = arguments->config.load(options);
     if (arguments->level_only) options.job.use_tilted_scans = false;
     if (arguments->refine) options.job.refine_with_level_scans = true;
-    const LawnInput input = read_lawn_input(arguments->input, options.input);
+    if (arguments->input.empty() && arguments->log.empty())
+      throw CLI::RequiredError("--input or --log");
+    const LawnInput input =
+        arguments->log.empty()
+            ? read_lawn_input(arguments->input, options.input)
+            : collect_lawn_input(*open_command_log(arguments->log, arguments->topics.options()));
     // The map frame: east-north-up at a fixed datum (the configured one, else the one the
     // simulator wrote beside the logs), so that objects keep their coordinates across runs;
     // without one, at the first GPS fix.
-    const std::optional<LawnScenarioInfo> scenario = read_lawn_scenario(arguments->input);
+    const std::optional<LawnScenarioInfo> scenario =
+        arguments->input.empty() ? std::nullopt : read_lawn_scenario(arguments->input);
     std::optional<std::vector<double>> scenario_datum;
     if (scenario && scenario->datum) {
       scenario_datum = {scenario->datum->latitude_deg, scenario->datum->longitude_deg,

@@ -21,6 +21,7 @@ struct LocalizeArguments {
   bool no_odometry = false;
   bool quiet = false;
   ConfigArguments config;
+  LogTopicArguments topics;
 };
 
 }  // namespace
@@ -32,7 +33,8 @@ void add_localize_command(CLI::App& app) {
                          "Localize a log in a fixed map (map.yaml + image): trajectory.tum, "
                          "localization.png, metrics.json");
   command->add_option("--map", arguments->map, "Map (map_server YAML)")->required();
-  command->add_option("--log", arguments->log, "Laser log (CARMEN, plain or .gz)")->required();
+  command->add_option("--log", arguments->log, log_help("Laser log"))->required();
+  arguments->topics.add_to(*command);
   command->add_option("--out", arguments->out, "Output folder")->required();
   command
       ->add_option("--initial-pose", arguments->initial_pose,
@@ -58,7 +60,7 @@ void add_localize_command(CLI::App& app) {
       initial =
           Pose2(arguments->initial_pose[0], arguments->initial_pose[1], arguments->initial_pose[2]);
     }
-    auto source = open_log(arguments->log);
+    auto source = open_command_log(arguments->log, arguments->topics.options());
     const OutputDirectory output_directory(arguments->out);
     ProgressReporter progress("localize", "scans", !arguments->quiet);
     LocalizeJobResult result =

@@ -27,7 +27,7 @@ void add_map_command(CLI::App& app) {
   auto arguments = std::make_shared<MapArguments>();
   CLI::App* command = app.add_subcommand(
       "map", "Map a log at its logged (e.g. corrected) poses: map.pgm/yaml/png, trajectory.tum");
-  command->add_option("--log", arguments->log, "Laser log (CARMEN, plain or .gz, or ROS 1 bag)")
+  command->add_option("--log", arguments->log, log_help("Laser log"))
       ->required();
   command->add_option("--out", arguments->out, "Output folder")->required();
   CLI::Option* resolution = command->add_option(
@@ -52,7 +52,7 @@ void add_map_command(CLI::App& app) {
     log_options.carmen.skip_bad_lines = arguments->skip_bad_lines;
     log_options.carmen.range_max_override_m = arguments->range_max_m;
     arguments->topics.apply(log_options);
-    auto source = open_log(arguments->log, log_options);
+    auto source = open_command_log(arguments->log, log_options);
     const OutputDirectory output_directory(arguments->out);
     ProgressReporter progress("mapping", "scans", !arguments->quiet);
     MapJobResult result = run_map_job(*source, options, progress.callback());

@@ -21,6 +21,7 @@ struct SlamArguments {
   double range_max_m = 0.0;
   bool quiet = false;
   ConfigArguments config;
+  LogTopicArguments topics;
 };
 
 // Passes a source through and keeps its CARMEN statistics (bad lines) when it is done.
@@ -51,7 +52,8 @@ void add_slam_command(CLI::App& app) {
       "slam",
       "Particle-filter SLAM from a log: map.pgm/yaml/png, trajectory.tum, corrected.log, "
       "state.lss, neff.csv, metrics.json");
-  command->add_option("--log", arguments->log, "Laser log (CARMEN, plain or .gz)")->required();
+  command->add_option("--log", arguments->log, log_help("Laser log"))->required();
+  arguments->topics.add_to(*command);
   command->add_option("--out", arguments->out, "Output folder")->required();
   command->add_option("--resume", arguments->resume,
                       "Continue the map of an earlier run (its output folder, holding state.lss)");
@@ -78,7 +80,7 @@ void add_slam_command(CLI::App& app) {
     if (!arguments->resume.empty()) {
       resume = read_slam_state(std::filesystem::path(arguments->resume) / "state.lss");
     }
-    LogSourceOptions log_options;
+    LogSourceOptions log_options = arguments->topics.options();
     log_options.carmen.skip_bad_lines = arguments->skip_bad_lines;
     log_options.carmen.range_max_override_m = arguments->range_max_m;
     // The log is read once by the filter and again by the back end and for corrected.log.

@@ -25,6 +25,7 @@ bool is_ros2_bag(const std::filesystem::path& path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error))
     return std::filesystem::is_regular_file(path / "metadata.yaml", error);
+  if (path.filename() == "metadata.yaml") return true;
   const std::string head = head_of(path, 16);
   return head.substr(0, mcap::kMagic.size()) == mcap::kMagic ||
          head == std::string_view("SQLite format 3\0", 16) ||

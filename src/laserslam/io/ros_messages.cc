@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "laserslam/io/ros_msg_schema.h"
+
 namespace laserslam {
 namespace {
 
@@ -148,7 +150,24 @@ RosImu decode_imu(std::string_view bytes) {
   return m;
 }
 
-RosMessageKind ros_message_kind(std::string_view type) {
+RosNavSatFix decode_nav_sat_fix(std::string_view bytes) {
+  Cursor in(bytes, "sensor_msgs/NavSatFix");
+  RosNavSatFix m;
+  m.header = in.header();
+  m.status = in.scalar<std::int8_t>("status.status");
+  in.scalar<std::uint16_t>("status.service");
+  m.latitude_deg = in.scalar<double>("latitude");
+  m.longitude_deg = in.scalar<double>("longitude");
+  m.altitude_m = in.scalar<double>("altitude");
+  for (double& value : m.position_covariance) value = in.scalar<double>("position_covariance");
+  m.position_covariance_type = in.scalar<std::uint8_t>("position_covariance_type");
+  in.finish();
+  return m;
+}
+
+RosMessageKind ros_message_kind(std::string_view type_name) {
+  const std::string type = normalized_type_name(type_name);
+  if (type == "sensor_msgs/NavSatFix") return RosMessageKind::kNavSatFix;
   if (type == "sensor_msgs/LaserScan") return RosMessageKind::kLaserScan;
   if (type == "nav_msgs/Odometry") return RosMessageKind::kOdometry;
   if (type == "tf2_msgs/TFMessage" || type == "tf/tfMessage") return RosMessageKind::kTf;
@@ -166,6 +185,8 @@ std::string_view ros_message_md5(RosMessageKind kind) {
       return "94810edda583a504dfda3829e70d7eec";
     case RosMessageKind::kImu:
       return "6a62c6daae103f4ff57a132d6f95cec2";
+    case RosMessageKind::kNavSatFix:
+      return "2d3a8cd499b9b4a0249fb98fd05cfa48";
     case RosMessageKind::kOther:
       return "";
   }

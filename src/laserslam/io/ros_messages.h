@@ -57,6 +57,17 @@ struct RosImu {
   Eigen::Vector3d linear_acceleration = Eigen::Vector3d::Zero();
 };
 
+// sensor_msgs/NavSatFix
+struct RosNavSatFix {
+  RosHeader header;
+  int status = 0;  // NavSatStatus: -1 no fix, 0 fix, 1 SBAS fix, 2 GBAS fix
+  double latitude_deg = 0.0;
+  double longitude_deg = 0.0;
+  double altitude_m = 0.0;  // above the WGS 84 ellipsoid
+  std::array<double, 9> position_covariance{};  // m², east-north-up
+  int position_covariance_type = 0;             // 0 unknown, 1 approximated, 2 diagonal, 3 known
+};
+
 class RosDecodeError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -66,10 +77,12 @@ RosLaserScan decode_laser_scan(std::string_view bytes);
 RosOdometry decode_odometry(std::string_view bytes);
 std::vector<RosTransform> decode_tf_message(std::string_view bytes);
 RosImu decode_imu(std::string_view bytes);
+RosNavSatFix decode_nav_sat_fix(std::string_view bytes);
 
 // The message types laserslam decodes, with the MD5 sums of their definitions (a connection of
 // the same type name with another sum has a different layout and is rejected).
-enum class RosMessageKind { kLaserScan, kOdometry, kTf, kImu, kOther };
+// ROS 2 names ("sensor_msgs/msg/LaserScan") are the same kinds.
+enum class RosMessageKind { kLaserScan, kOdometry, kTf, kImu, kNavSatFix, kOther };
 RosMessageKind ros_message_kind(std::string_view type);
 std::string_view ros_message_md5(RosMessageKind kind);
 
