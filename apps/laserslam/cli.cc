@@ -45,36 +45,11 @@ LogSourceOptions LogTopicArguments::options() const {
   return options;
 }
 
-namespace {
-
-class WarningReporter : public MeasurementSource {
- public:
-  explicit WarningReporter(std::unique_ptr<MeasurementSource> source)
-      : source_(std::move(source)) {}
-  std::optional<Measurement> next() override {
-    auto measurement = source_->next();
-    if (!measurement && !reported_) {
-      reported_ = true;
-      if (const auto* bag = dynamic_cast<const BagSource*>(source_.get())) {
-        for (const auto& warning : bag->statistics().warnings)
-          std::fprintf(stderr, "laserslam: warning: %s\n", warning.c_str());
-      }
-    }
-    return measurement;
+void report_log_warnings(const MeasurementSource& source) {
+  if (const auto* bag = dynamic_cast<const BagSource*>(&source)) {
+    for (const auto& warning : bag->statistics().warnings)
+      std::fprintf(stderr, "laserslam: warning: %s\n", warning.c_str());
   }
-  double fraction_consumed() const override { return source_->fraction_consumed(); }
-  std::string name() const override { return source_->name(); }
-
- private:
-  std::unique_ptr<MeasurementSource> source_;
-  bool reported_ = false;
-};
-
-}  // namespace
-
-std::unique_ptr<MeasurementSource> open_command_log(const std::string& path,
-                                                    const LogSourceOptions& options) {
-  return std::make_unique<WarningReporter>(open_log(path, options));
 }
 
 std::string log_help(const std::string& purpose) {

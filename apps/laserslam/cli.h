@@ -67,10 +67,9 @@ struct LogTopicArguments {
   LogSourceOptions options() const;
 };
 
-// open_log for a command: the same source, which prints the log's warnings (a bag cut off while
-// recording, read up to its last whole record) on stderr when its end is reached.
-std::unique_ptr<MeasurementSource> open_command_log(const std::string& path,
-                                                    const LogSourceOptions& options);
+// Prints a log's warnings (a bag cut off while recording, read up to its last whole record) on
+// stderr, after a command has read it.
+void report_log_warnings(const MeasurementSource& source);
 
 // The help text of a --log option: what the log is for, and the formats read (kLogFormats).
 std::string log_help(const std::string& purpose);

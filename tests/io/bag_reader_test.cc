@@ -253,7 +253,7 @@ TEST(BagReader, TopicSelection) {
   EXPECT_EQ(read_error(dir / "two.bag"),
             file +
                 ": scan_topic: the bag has 2 sensor_msgs/LaserScan topics (/front/scan, "
-                "/rear/scan); choose one");
+                "/rear/scan); choose one with --scan-topic");
   LogSourceOptions options;
   options.scan_topic = "/rear/scan";
   auto source = open_log(file, options);

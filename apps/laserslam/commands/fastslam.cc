@@ -73,12 +73,13 @@ void add_fastslam_command(CLI::App& app) {
     }
     LogSourceOptions log_options = arguments->topics.options();
     log_options.carmen.skip_bad_lines = arguments->skip_bad_lines;
-    auto source = open_command_log(arguments->log, log_options);
+    auto source = open_log(arguments->log, log_options);
     const OutputDirectory output_directory(arguments->out);
     ProgressReporter progress("fastslam", "scans", !arguments->quiet);
     const FastSlamJobResult result =
         run_fastslam_job(*source, options, truth ? &*truth : nullptr, progress.callback());
     progress.finish();
+    report_log_warnings(*source);
     write_fastslam_outputs(arguments->out, result, options, truth ? &*truth : nullptr);
     if (!arguments->quiet) {
       const Metrics& m = result.metrics;

@@ -58,8 +58,8 @@ void add_headslam_command(CLI::App& app) {
     if (particles->count() > 0) options.slam.particles = arguments->particles;
     if (threads->count() > 0) options.slam.threads = arguments->threads;
     options.validate();
-    auto laser = open_command_log(arguments->log, arguments->topics.options());
-    auto imu = open_command_log(arguments->imu, arguments->topics.options());
+    auto laser = open_log(arguments->log, arguments->topics.options());
+    auto imu = open_log(arguments->imu, arguments->topics.options());
     std::vector<ReferenceMarker> markers;
     if (!arguments->markers.empty()) markers = read_markers(arguments->markers);
     const OutputDirectory output_directory(arguments->out);

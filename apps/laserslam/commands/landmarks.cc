@@ -39,12 +39,13 @@ void add_landmarks_command(CLI::App& app) {
     const auto options = arguments->config.load(LandmarkExtractorOptions{});
     LogSourceOptions log_options = arguments->topics.options();
     log_options.carmen.skip_bad_lines = arguments->skip_bad_lines;
-    auto source = open_command_log(arguments->log, log_options);
+    auto source = open_log(arguments->log, log_options);
     std::optional<OutputDirectory> output_directory;
     if (!arguments->out.empty()) output_directory.emplace(arguments->out);
     ProgressReporter progress("landmarks", "scans", !arguments->quiet);
     const LandmarksJobResult result = run_landmarks_job(*source, options, progress.callback());
     progress.finish();
+    report_log_warnings(*source);
     if (!arguments->out.empty()) write_landmarks_outputs(arguments->out, result);
     const Metrics& m = result.metrics;
     std::printf(

@@ -81,7 +81,7 @@ void add_lawn_command(CLI::App& app) {
     const LawnInput input =
         arguments->log.empty()
             ? read_lawn_input(arguments->input, options.input)
-            : collect_lawn_input(*open_command_log(arguments->log, arguments->topics.options()));
+            : collect_lawn_input(*open_log(arguments->log, arguments->topics.options()));
     // The map frame: east-north-up at a fixed datum (the configured one, else the one the
     // simulator wrote beside the logs), so that objects keep their coordinates across runs;
     // without one, at the first GPS fix.

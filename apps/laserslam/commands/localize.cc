@@ -60,12 +60,13 @@ void add_localize_command(CLI::App& app) {
       initial =
           Pose2(arguments->initial_pose[0], arguments->initial_pose[1], arguments->initial_pose[2]);
     }
-    auto source = open_command_log(arguments->log, arguments->topics.options());
+    auto source = open_log(arguments->log, arguments->topics.options());
     const OutputDirectory output_directory(arguments->out);
     ProgressReporter progress("localize", "scans", !arguments->quiet);
     LocalizeJobResult result =
         run_localize_job(*source, map, options, initial, progress.callback());
     progress.finish();
+    report_log_warnings(*source);
     result.metrics.set("peak_rss_mib", static_cast<double>(peak_rss_kib()) / 1024.0);
     write_localize_job_outputs(arguments->out, result, map, options);
     if (!arguments->quiet) {

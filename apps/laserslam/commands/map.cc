@@ -52,11 +52,12 @@ void add_map_command(CLI::App& app) {
     log_options.carmen.skip_bad_lines = arguments->skip_bad_lines;
     log_options.carmen.range_max_override_m = arguments->range_max_m;
     arguments->topics.apply(log_options);
-    auto source = open_command_log(arguments->log, log_options);
+    auto source = open_log(arguments->log, log_options);
     const OutputDirectory output_directory(arguments->out);
     ProgressReporter progress("mapping", "scans", !arguments->quiet);
     MapJobResult result = run_map_job(*source, options, progress.callback());
     progress.finish();
+    report_log_warnings(*source);
     if (const auto* carmen = dynamic_cast<const CarmenReader*>(source.get())) {
       const auto& stats = carmen->statistics();
       result.metrics.set("bad_lines", stats.bad_lines);
