@@ -90,7 +90,7 @@ TEST(BagCommands, BadBagsGiveOneClearLine) {
       {{"map", "--log", a, "--out", (dir / "out").string()},
        3,
        a + ": scan_topic: the bag has 2 sensor_msgs/LaserScan topics (/front/scan, /rear/scan); "
-           "choose one"},
+           "choose one with --scan-topic"},
       {{"map", "--log", a, "--out", (dir / "out").string(), "--scan-topic", "/side/scan"},
        3,
        a + ": scan_topic: no topic /side/scan in the bag (sensor_msgs/LaserScan topics: "

@@ -55,13 +55,13 @@ void add_lawn_command(CLI::App& app) {
   auto arguments = std::make_shared<LawnArguments>();
   CLI::App* command = app.add_subcommand(
       "lawn", "Lawn mapping with 3D perception: layered map, objects with sizes (objects.json)");
-  CLI::Option* input = command->add_option(
+  CLI::Option* input_option = command->add_option(
       "--input", arguments->input, "Folder with laser.log (scans + GIMBAL), gps.log, imu.log");
   command
       ->add_option("--log", arguments->log,
                    log_help("Instead of --input, one log with scans, GPS and IMU (a bag's scans "
                             "carry no tilt: use with --level-only)"))
-      ->excludes(input);
+      ->excludes(input_option);
   arguments->topics.add_to(*command);
   command->add_option("--out", arguments->out, "Output folder")->required();
   command->add_flag("--level-only", arguments->level_only,

@@ -10,7 +10,8 @@
 
 namespace laserslam {
 
-// A decoded ROS 2 message: a tree of values shaped by its MsgSchema. Structs hold their fields in
+// A decoded ROS 2 message: a tree of values shaped by its MsgSchema (structs point at their
+// MsgDefinition: keep the schema alive while the value is used). Structs hold their fields in
 // schema order; arrays their elements (float32 arrays, a laser scan's ranges, as floats()).
 class MsgValue {
  public:

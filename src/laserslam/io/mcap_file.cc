@@ -121,8 +121,8 @@ MessageReader::MessageReader(const McapFile& file)
     return;
   }
   const auto& indexes = file_.chunk_indexes();
-  chunk_order_.resize(indexes.size());
-  for (std::size_t i = 0; i < chunk_order_.size(); ++i) chunk_order_[i] = i;
+  chunk_order_.reserve(indexes.size());
+  for (std::size_t i = 0; i < indexes.size(); ++i) chunk_order_.push_back(i);
   std::stable_sort(chunk_order_.begin(), chunk_order_.end(), [&](std::size_t a, std::size_t b) {
     return indexes[a].message_start_time < indexes[b].message_start_time;
   });

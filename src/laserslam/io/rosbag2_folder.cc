@@ -1,19 +1,16 @@
 #include "laserslam/io/rosbag2_folder.h"
 
 #include <algorithm>
-#include <iterator>
 
 #include "laserslam/common/error.h"
-#include <fstream>
+#include "laserslam/io/mapped_file.h"
 
 namespace laserslam {
 
 Rosbag2Folder::Rosbag2Folder(const std::filesystem::path& folder) : path_(folder.string()) {
   const std::filesystem::path yaml = folder / "metadata.yaml";
-  std::ifstream in(yaml);
-  if (!in) throw InputError(yaml.string(), 0, "", "no such file");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  metadata_ = parse_rosbag2_metadata(yaml.string(), text);
+  const MappedFile yaml_file(yaml.string());
+  metadata_ = parse_rosbag2_metadata(yaml.string(), yaml_file.bytes());
   if (!metadata_.compression_mode.empty() && metadata_.compression_mode != "NONE") {
     throw InputError(yaml.string(), 0, "compression_mode",
                      metadata_.compression_mode + " (" + metadata_.compression_format +
