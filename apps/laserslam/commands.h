@@ -7,6 +7,7 @@ namespace laserslam::cli {
 // One function per subcommand (commands/<name>.cc); each adds itself to the app.
 void add_eval_command(CLI::App& app);
 void add_info_command(CLI::App& app);
+void add_convert_command(CLI::App& app);
 void add_map_command(CLI::App& app);
 void add_scenarios_command(CLI::App& app);
 void add_sim_command(CLI::App& app);

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "laserslam 0.1.0");
   add_eval_command(app);
   add_info_command(app);
+  add_convert_command(app);
   add_map_command(app);
   add_scenarios_command(app);
   add_sim_command(app);

@@ -38,6 +38,9 @@ class Writer {
   void write(std::uint16_t channel_id, std::uint64_t log_time_ns, std::string_view data);
   // Closes the data section and writes summary, footer and magic. Call once, at the end.
   void finish();
+  const Statistics& statistics() const { return statistics_; }
+  const std::vector<Channel>& channels() const { return channels_; }
+  const std::vector<Schema>& schemas() const { return schemas_; }
 
  private:
   void emit(const Record& record);
