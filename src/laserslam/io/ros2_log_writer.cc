@@ -107,7 +107,7 @@ void Ros2LogWriter::write_map(const OccupancyGridMessage& grid, const std::strin
                 encode_occupancy_grid(grid));
 }
 
-void Ros2LogWriter::write_path(double stamp_s, const std::vector<StampedPose>& poses,
+void Ros2LogWriter::write_path(double stamp_s, const Trajectory& poses,
                                const std::string& topic) {
   writer_.write(channel(topic, "nav_msgs/msg/Path"), stamp_ns(stamp_s),
                 encode_path(stamp_s, options_.map_frame, poses));

@@ -32,7 +32,7 @@ class Ros2LogWriter {
 
   void write(const Measurement& measurement);
   void write_map(const OccupancyGridMessage& grid, const std::string& topic = "/map");
-  void write_path(double stamp_s, const std::vector<StampedPose>& poses,
+  void write_path(double stamp_s, const Trajectory& poses,
                   const std::string& topic = "/trajectory");
   void write_transforms(const std::vector<FrameTransform>& transforms,
                         const std::string& topic = "/tf");

@@ -134,13 +134,12 @@ std::string encode_occupancy_grid(const OccupancyGridMessage& grid) {
   return w.take();
 }
 
-std::string encode_path(double stamp_s, const std::string& frame_id,
-                        const std::vector<StampedPose>& poses) {
+std::string encode_path(double stamp_s, const std::string& frame_id, const Trajectory& poses) {
   CdrWriter w;
   put_header(w, stamp_s, frame_id);
   w.count(poses.size());
-  for (const StampedPose& pose : poses) {
-    put_header(w, pose.stamp_s, frame_id);
+  for (const StampedPose2& pose : poses) {
+    put_header(w, pose.timestamp_s, frame_id);
     put_pose(w, pose.pose);
   }
   return w.take();

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "laserslam/geometry/pose2.h"
+#include "laserslam/geometry/trajectory.h"
 #include "laserslam/sensors/measurement.h"
 
 namespace laserslam {
@@ -13,12 +14,6 @@ namespace laserslam {
 // Encodes the ROS 2 messages laserslam writes as CDR (CdrWriter), laid out by the definitions of
 // ros2_definition(): what `convert` and the run.mcap outputs hold. Stamps are seconds, written
 // as builtin_interfaces/Time (sec, nanosec).
-
-// A planar pose as geometry_msgs/Pose (z = 0, rotation about z).
-struct StampedPose {
-  double stamp_s = 0.0;
-  Pose2 pose;
-};
 
 struct FrameTransform {
   double stamp_s = 0.0;
@@ -46,8 +41,8 @@ std::string encode_tf_message(const std::vector<FrameTransform>& transforms);
 std::string encode_imu(const ImuSample& imu, const std::string& frame_id);
 std::string encode_nav_sat_fix(const GpsFix& fix, const std::string& frame_id);
 std::string encode_occupancy_grid(const OccupancyGridMessage& grid);
-std::string encode_path(double stamp_s, const std::string& frame_id,
-                        const std::vector<StampedPose>& poses);
+// Planar poses as geometry_msgs/Pose: z = 0, rotation about z.
+std::string encode_path(double stamp_s, const std::string& frame_id, const Trajectory& poses);
 
 // Seconds as ns (rounded), and as builtin_interfaces/Time.
 std::uint64_t stamp_ns(double stamp_s);
