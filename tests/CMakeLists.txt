@@ -17,3 +17,10 @@ endforeach()
 # End-to-end tests of the CLI (bad input table, outputs read back).
 laserslam_tests(apps DEPS laserslam)
 add_dependencies(apps_tests laserslam_cli)
+
+# run.mcap of a slam run decoded by Foxglove's TypeScript libraries (npm packages installed by
+# scripts/install-node-deps, which scripts/test calls; skipped without them or the datasets).
+add_test(NAME FoxgloveDecodesRunMcap
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/foxglove/check_run_mcap.sh"
+                 "$<TARGET_FILE:laserslam_cli>" "${LASERSLAM_DATASETS_DIR}")
+set_tests_properties(FoxgloveDecodesRunMcap PROPERTIES SKIP_RETURN_CODE 77 LABELS apps)
