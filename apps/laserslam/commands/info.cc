@@ -44,8 +44,6 @@ void print_bag(const BagSource& bag) {
   }
   const auto& stats = bag.statistics();
   std::printf("odometry from: %s\n", stats.odometry_source.c_str());
-  for (const auto& warning : stats.warnings)
-    std::fprintf(stderr, "laserslam: warning: %s\n", warning.c_str());
   if (stats.scans_without_odometry > 0) {
     std::printf("warning: %zu scans have no odometry within the gap\n",
                 stats.scans_without_odometry);
@@ -113,6 +111,7 @@ void add_info_command(CLI::App& app) {
     ProgressReporter progress("reading", "messages");
     const LogSummary summary = summarize_log(*source, progress.callback());
     progress.finish();
+    report_log_warnings(*source);
     if (arguments->json) {
       std::cout << summary.metrics().to_json();
     } else {
