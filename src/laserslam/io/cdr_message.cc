@@ -86,10 +86,10 @@ std::vector<double> MsgValue::doubles() const {
 class CdrDecoder {
  public:
   CdrDecoder(std::string_view bytes, const std::string& type) : type_(type) {
-    if (bytes.size() < 4) fail("", "the message is shorter than its 4-byte CDR header");
+    if (bytes.size() < 4) fail("the message is shorter than its 4-byte CDR header");
     const auto kind = static_cast<unsigned char>(bytes[1]);
     if (bytes[0] != 0 || kind > 1) {
-      fail("", "CDR encapsulation " + std::to_string(static_cast<unsigned char>(bytes[0])) + "/" +
+      fail("CDR encapsulation " + std::to_string(static_cast<unsigned char>(bytes[0])) + "/" +
                    std::to_string(kind) +
                    " is not plain CDR (00 00 big-endian or 00 01 little-endian)");
     }
@@ -97,15 +97,17 @@ class CdrDecoder {
     body_ = bytes.substr(4);
   }
 
-  MsgValue message(const MsgDefinition& definition, const std::string& path) {
+  MsgValue message(const MsgDefinition& definition) {
     MsgValue value;
     value.kind_ = MsgValue::Kind::kStruct;
     value.definition_ = &definition;
     // An empty message is one uint8 in CDR (rosidl's structure_needs_at_least_one_member).
-    if (definition.fields.empty()) skip(1, 1, path);
+    if (definition.fields.empty()) skip(1, 1);
     value.items_.reserve(definition.fields.size());
     for (const MsgField& field : definition.fields) {
-      value.items_.push_back(this->field(field, path.empty() ? field.name : path + "." + field.name));
+      path_.push_back({&field.name, kNoIndex});
+      value.items_.push_back(this->field(field));
+      path_.pop_back();
     }
     return value;
   }
@@ -119,20 +121,20 @@ class CdrDecoder {
   }
 
  private:
-  MsgValue field(const MsgField& field, const std::string& path) {
-    if (field.array == MsgArray::kNone) return element(field, path);
+  MsgValue field(const MsgField& field) {
+    if (field.array == MsgArray::kNone) return element(field);
     std::size_t count = field.array_size;
     if (field.array != MsgArray::kFixed) {
-      count = integer<std::uint32_t>(path);
+      count = integer<std::uint32_t>();
       if (field.array == MsgArray::kBounded && count > field.array_size) {
-        fail(path, "holds " + std::to_string(count) + " elements, its bound is " +
+        fail("holds " + std::to_string(count) + " elements, its bound is " +
                        std::to_string(field.array_size));
       }
     }
     // Every element takes at least one byte: a count beyond the bytes left is corrupt (and must
     // not reserve memory for it).
     if (count > body_.size() - at_) {
-      fail(path, "declares " + std::to_string(count) + " elements, more than the " +
+      fail("declares " + std::to_string(count) + " elements, more than the " +
                      std::to_string(body_.size() - at_) + " bytes left");
     }
     MsgValue array;
@@ -140,63 +142,65 @@ class CdrDecoder {
     if (field.type == MsgPrimitive::kFloat32) {
       array.is_float32_array_ = true;
       align(4);
-      need(count * 4, path);
+      need(count * 4);
       array.float32s_.resize(count);
       for (float& value : array.float32s_) value = load<float>();
       return array;
     }
     array.items_.reserve(count);
     for (std::size_t i = 0; i < count; ++i) {
-      array.items_.push_back(element(field, path + "[" + std::to_string(i) + "]"));
+      path_.back().second = i;
+      array.items_.push_back(element(field));
     }
+    path_.back().second = kNoIndex;
     return array;
   }
 
-  MsgValue element(const MsgField& field, const std::string& path) {
+  MsgValue element(const MsgField& field) {
     MsgValue value;
     switch (field.type) {
       case MsgPrimitive::kBool:
         value.kind_ = MsgValue::Kind::kBool;
-        value.bool_ = integer<std::uint8_t>(path) != 0;
+        value.bool_ = integer<std::uint8_t>() != 0;
         break;
       case MsgPrimitive::kByte:
       case MsgPrimitive::kChar:
       case MsgPrimitive::kUint8:
-        return unsigned_value(integer<std::uint8_t>(path));
+        return unsigned_value(integer<std::uint8_t>());
       case MsgPrimitive::kUint16:
-        return unsigned_value(integer<std::uint16_t>(path));
+        return unsigned_value(integer<std::uint16_t>());
       case MsgPrimitive::kUint32:
-        return unsigned_value(integer<std::uint32_t>(path));
+        return unsigned_value(integer<std::uint32_t>());
       case MsgPrimitive::kUint64:
-        return unsigned_value(integer<std::uint64_t>(path));
+        return unsigned_value(integer<std::uint64_t>());
       case MsgPrimitive::kInt8:
-        return signed_value(static_cast<std::int8_t>(integer<std::uint8_t>(path)));
+        return signed_value(static_cast<std::int8_t>(integer<std::uint8_t>()));
       case MsgPrimitive::kInt16:
-        return signed_value(static_cast<std::int16_t>(integer<std::uint16_t>(path)));
+        return signed_value(static_cast<std::int16_t>(integer<std::uint16_t>()));
       case MsgPrimitive::kInt32:
-        return signed_value(static_cast<std::int32_t>(integer<std::uint32_t>(path)));
+        return signed_value(static_cast<std::int32_t>(integer<std::uint32_t>()));
       case MsgPrimitive::kInt64:
-        return signed_value(static_cast<std::int64_t>(integer<std::uint64_t>(path)));
+        return signed_value(static_cast<std::int64_t>(integer<std::uint64_t>()));
       case MsgPrimitive::kFloat32:
         value.kind_ = MsgValue::Kind::kFloat;
         align(4);
-        need(4, path);
+        need(4);
         value.float_ = load<float>();
         break;
       case MsgPrimitive::kFloat64:
         value.kind_ = MsgValue::Kind::kFloat;
         align(8);
-        need(8, path);
+        need(8);
         value.float_ = load<double>();
         break;
       case MsgPrimitive::kString:
         value.kind_ = MsgValue::Kind::kString;
-        value.string_ = string(path);
+        value.string_ = string();
         break;
       case MsgPrimitive::kWString:
-        fail(path, "wstring fields are not supported");
+        fail("wstring fields are not supported");
       case MsgPrimitive::kMessage:
-        return message(*field.message, path);
+        return message(*field.message);
     }
     return value;
   }
@@ -214,22 +218,22 @@ class CdrDecoder {
     return value;
   }
 
-  std::string string(const std::string& path) {
-    const auto length = integer<std::uint32_t>(path);
-    need(length, path);
+  std::string string() {
+    const auto length = integer<std::uint32_t>();
+    need(length);
     std::string_view text = body_.substr(at_, length);
     at_ += length;
     if (length > 0) {
-      if (text.back() != '\0') fail(path, "string does not end with its NUL byte");
+      if (text.back() != '\0') fail("string does not end with its NUL byte");
       text.remove_suffix(1);
     }
     return std::string(text);
   }
 
   template <typename T>
-  T integer(const std::string& path) {
+  T integer() {
     align(sizeof(T));
-    need(sizeof(T), path);
+    need(sizeof(T));
     return load<T>();
   }
 
@@ -250,30 +254,44 @@ class CdrDecoder {
     const std::size_t padding = (size - at_ % size) % size;
     at_ = std::min(body_.size(), at_ + padding);
   }
-  void skip(std::size_t size, std::size_t alignment, const std::string& path) {
+  void skip(std::size_t size, std::size_t alignment) {
     align(alignment);
-    need(size, path);
+    need(size);
     at_ += size;
   }
-  void need(std::size_t count, const std::string& path) const {
+  void need(std::size_t count) const {
     if (count > body_.size() - at_) {
-      fail(path, "the message ends here (needs " + std::to_string(count) + " bytes at byte " +
+      fail("the message ends here (needs " + std::to_string(count) + " bytes at byte " +
                      std::to_string(at_ + 4) + " of " + std::to_string(body_.size() + 4) + ")");
     }
   }
-  [[noreturn]] void fail(const std::string& path, const std::string& message) const {
-    throw CdrError(type_ + (path.empty() ? "" : " field " + path) + ": " + message);
+  // The field being read, as "header.stamp" or "transforms[2].child_frame_id", built only
+  // for an error.
+  std::string path() const {
+    std::string text;
+    for (const auto& [name, index] : path_) {
+      text += (text.empty() ? "" : ".") + *name;
+      if (index != kNoIndex) text += "[" + std::to_string(index) + "]";
+    }
+    return text;
   }
+  [[noreturn]] void fail(const std::string& message) const {
+    const std::string field = path();
+    throw CdrError(type_ + (field.empty() ? "" : " field " + field) + ": " + message);
+  }
+
+  static constexpr std::size_t kNoIndex = static_cast<std::size_t>(-1);
 
   const std::string& type_;
   std::string_view body_;
   bool little_endian_ = true;
   std::size_t at_ = 0;
+  std::vector<std::pair<const std::string*, std::size_t>> path_;
 };
 
 MsgValue decode_cdr(const MsgSchema& schema, std::string_view bytes) {
   CdrDecoder decoder(bytes, schema.type_name());
-  MsgValue value = decoder.message(schema.root(), "");
+  MsgValue value = decoder.message(schema.root());
   decoder.finish();
   return value;
 }
