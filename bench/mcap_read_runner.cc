@@ -95,11 +95,13 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) logs.emplace_back(argv[i]);
   if (logs.empty()) {
     const std::filesystem::path datasets = LASERSLAM_DATASETS_DIR;
-    for (const char* name : {"csail/mit-csail.clf.gz", "aces/aces.raw.clf.gz", "intel/intel.raw.clf.gz"})
+    for (const char* name :
+         {"csail/mit-csail.clf.gz", "aces/aces.raw.clf.gz", "intel/intel.raw.clf.gz"})
       if (std::filesystem::exists(datasets / name)) logs.push_back(datasets / name);
   }
   if (logs.empty()) {
-    std::fprintf(stderr, "mcap_read_runner: no logs given and none in %s\n", LASERSLAM_DATASETS_DIR);
+    std::fprintf(stderr, "mcap_read_runner: no logs given and none in %s\n",
+                 LASERSLAM_DATASETS_DIR);
     return 1;
   }
   const std::filesystem::path dir =

@@ -52,9 +52,7 @@ void report_log_warnings(const MeasurementSource& source) {
   }
 }
 
-std::string log_help(const std::string& purpose) {
-  return purpose + ": " + kLogFormats;
-}
+std::string log_help(const std::string& purpose) { return purpose + ": " + kLogFormats; }
 
 CLI::App& experiment_command(CLI::App& app) {
   for (CLI::App* sub : app.get_subcommands({})) {

@@ -31,7 +31,7 @@ std::string scan_message(double stamp_s) {
 struct McapParts {
   std::string schema_text = ros2_definition("sensor_msgs/msg/LaserScan");
   std::vector<std::string> topics = {"/scan"};
-  std::string compression;      // of the chunk
+  std::string compression;  // of the chunk
   std::string message = scan_message(1.0);
   bool wrong_crc = false;
   std::int64_t chunk_length_change = 0;
@@ -42,7 +42,8 @@ struct McapParts {
 std::string mcap_bytes(const McapParts& parts) {
   std::string out(mcap::kMagic);
   mcap::append_record(out, mcap::Header{"ros2", "test"});
-  mcap::append_record(out, mcap::Schema{1, "sensor_msgs/msg/LaserScan", "ros2msg", parts.schema_text});
+  mcap::append_record(out,
+                      mcap::Schema{1, "sensor_msgs/msg/LaserScan", "ros2msg", parts.schema_text});
   std::string records;
   for (std::size_t i = 0; i < parts.topics.size(); ++i) {
     const auto id = static_cast<std::uint16_t>(i + 1);
@@ -64,7 +65,8 @@ std::string mcap_bytes(const McapParts& parts) {
   if (parts.chunk_length_change != 0) {
     std::uint64_t length = out.size() - chunk_at - mcap::kRecordPrefixBytes;
     length += static_cast<std::uint64_t>(parts.chunk_length_change);
-    for (std::size_t i = 0; i < 8; ++i) out[chunk_at + 1 + i] = static_cast<char>(length >> (8 * i));
+    for (std::size_t i = 0; i < 8; ++i)
+      out[chunk_at + 1 + i] = static_cast<char>(length >> (8 * i));
   }
   mcap::append_record(out, mcap::DataEnd{0});
   mcap::append_record(out, mcap::Footer{0, 0, 0});
@@ -175,8 +177,8 @@ TEST_P(Ros2BadInput, OneClearLineNonZeroExitNoOutput) {
   const auto before = testing::list_files(dir.path());
   const auto result = run_cli({"map", "--log", log, "--out", (dir / "out").string(), "--quiet"});
   EXPECT_EQ(result.exit_code, 3) << c.name << ": " << result.error;
-  EXPECT_EQ(result.error, "laserslam: error: " + dir.path().string() + "/" +
-                              with_dir(c.message, dir) + "\n")
+  EXPECT_EQ(result.error,
+            "laserslam: error: " + dir.path().string() + "/" + with_dir(c.message, dir) + "\n")
       << c.name;
   EXPECT_EQ(testing::list_files(dir.path()), before) << c.name << ": nothing written";
   EXPECT_FALSE(std::filesystem::exists(dir / "out")) << c.name;
@@ -192,17 +194,15 @@ TEST(Ros2BadInput, TruncatedMcapIsReadUpToTheCutWithAWarning) {
   parts.chunked = false;
   const std::string whole = mcap_bytes(parts);
   // Inside the third message: two whole scans before the cut.
-  const std::size_t third = whole.rfind(std::string("\x05", 1) + std::string(1, '\0'),
-                                        whole.size() - 100);
-  ASSERT_NE(third, std::string::npos);
   write_text_file(dir / "cut.mcap", whole.substr(0, whole.size() - 700));
   const auto map = run_cli({"info", "--log", (dir / "cut.mcap").string(), "--json"});
   EXPECT_EQ(map.exit_code, 0) << map.error;
   EXPECT_TRUE(map.error.starts_with("laserslam: warning: " + (dir / "cut.mcap").string() +
                                     ": the file ends inside a Message record at byte "))
       << map.error;
-  EXPECT_TRUE(map.error.ends_with("(cut off while being written?): read up to its last whole "
-                                  "record\n"))
+  EXPECT_TRUE(
+      map.error.ends_with("(cut off while being written?): read up to its last whole "
+                          "record\n"))
       << map.error;
   EXPECT_NE(map.output.find("\"laser_messages\": 2"), std::string::npos) << map.output;
 }

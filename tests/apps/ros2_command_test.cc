@@ -52,8 +52,8 @@ TEST(Ros2Command, ConvertedLogGivesSlamTheSameTrajectory) {
   std::vector<std::vector<std::string>> trajectories;
   for (const char* input : {"segment.log", "segment.mcap", "bag"}) {
     const std::string out = (dir / (std::string("out-") + input)).string();
-    const auto slam = run_cli({"slam", "--log", (dir / input).string(), "--config", config,
-                               "--out", out, "--particles", "4", "--quiet"});
+    const auto slam = run_cli({"slam", "--log", (dir / input).string(), "--config", config, "--out",
+                               out, "--particles", "4", "--quiet"});
     ASSERT_EQ(slam.exit_code, 0) << input << ": " << slam.error;
     trajectories.push_back(lines_of(std::filesystem::path(out) / "trajectory.tum"));
   }

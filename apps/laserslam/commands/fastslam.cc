@@ -34,8 +34,7 @@ void add_fastslam_command(CLI::App& app) {
       "fastslam",
       "FastSLAM over curvature-scale-space corners and poles: trajectory.tum, landmarks.json, "
       "map.png, metrics.json");
-  command->add_option("--log", arguments->log, log_help("Laser log with odometry"))
-      ->required();
+  command->add_option("--log", arguments->log, log_help("Laser log with odometry"))->required();
   arguments->topics.add_to(*command);
   command->add_option("--out", arguments->out, "Output folder")->required();
   command->add_option("--scenario", arguments->scenario,

@@ -97,8 +97,7 @@ void add_info_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand("info",
                                          "Message counts, duration, scan geometry and "
                                          "odometry path length of a log");
-  command->add_option("--log", arguments->log, log_help("Laser log"))
-      ->required();
+  command->add_option("--log", arguments->log, log_help("Laser log"))->required();
   command->add_flag("--skip-bad-lines", arguments->skip_bad_lines,
                     "Count malformed lines and go on instead of stopping");
   command->add_flag("--json", arguments->json, "Print the figures as flat JSON instead");

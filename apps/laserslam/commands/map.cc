@@ -2,11 +2,11 @@
 #include <cstdio>
 
 #include "cli.h"
-#include "laserslam/pipelines/run_recording.h"
 #include "commands.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/log_source.h"
 #include "laserslam/pipelines/map_job.h"
+#include "laserslam/pipelines/run_recording.h"
 
 namespace laserslam::cli {
 namespace {
@@ -28,8 +28,7 @@ void add_map_command(CLI::App& app) {
   auto arguments = std::make_shared<MapArguments>();
   CLI::App* command = app.add_subcommand(
       "map", "Map a log at its logged (e.g. corrected) poses: map.pgm/yaml/png, trajectory.tum");
-  command->add_option("--log", arguments->log, log_help("Laser log"))
-      ->required();
+  command->add_option("--log", arguments->log, log_help("Laser log"))->required();
   command->add_option("--out", arguments->out, "Output folder")->required();
   CLI::Option* resolution = command->add_option(
       "--resolution", arguments->resolution_m,

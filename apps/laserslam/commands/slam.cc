@@ -2,10 +2,10 @@
 #include <cstdio>
 
 #include "cli.h"
-#include "laserslam/pipelines/run_recording.h"
 #include "commands.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/log_source.h"
+#include "laserslam/pipelines/run_recording.h"
 #include "laserslam/pipelines/slam_job.h"
 
 namespace laserslam::cli {
@@ -103,9 +103,8 @@ void add_slam_command(CLI::App& app) {
                    bad_lines->bad_lines, bad_lines->first_bad_line_errors.front().c_str());
     }
     write_slam_job_outputs(arguments->out, result, options, open);
-    write_run_mcap(std::filesystem::path(arguments->out) / "run.mcap", *open(),
-                   result.trajectory, TrajectoryFrame::kBase, result.state.grid,
-                   options.map_export);
+    write_run_mcap(std::filesystem::path(arguments->out) / "run.mcap", *open(), result.trajectory,
+                   TrajectoryFrame::kBase, result.state.grid, options.map_export);
     if (!arguments->quiet) {
       std::printf("%zu scans, %zu updates, %zu resamplings, %.1f s; outputs in %s\n",
                   result.statistics.scans, result.statistics.updates, result.statistics.resamplings,

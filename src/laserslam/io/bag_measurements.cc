@@ -56,7 +56,8 @@ std::string BagTopicChoice::role(const std::string& topic, const std::string& ty
   return "";
 }
 
-BagTopicChoice choose_bag_topics(const std::string& path, const std::vector<BagTopicSummary>& topics,
+BagTopicChoice choose_bag_topics(const std::string& path,
+                                 const std::vector<BagTopicSummary>& topics,
                                  const BagTopics& wanted) {
   auto choose = [&](const std::string& topic_wanted, RosMessageKind kind, const char* type,
                     const char* option) {
@@ -88,8 +89,8 @@ BagTopicChoice choose_bag_topics(const std::string& path, const std::vector<BagT
     return candidates.empty() ? std::string() : candidates.front();
   };
   BagTopicChoice choice;
-  choice.scan_topic = choose(wanted.scan_topic, RosMessageKind::kLaserScan,
-                             "sensor_msgs/LaserScan", "scan_topic");
+  choice.scan_topic =
+      choose(wanted.scan_topic, RosMessageKind::kLaserScan, "sensor_msgs/LaserScan", "scan_topic");
   choice.odom_topic =
       choose(wanted.odom_topic, RosMessageKind::kOdometry, "nav_msgs/Odometry", "odom_topic");
   choice.imu_topic = choose(wanted.imu_topic, RosMessageKind::kImu, "sensor_msgs/Imu", "imu_topic");
@@ -98,8 +99,7 @@ BagTopicChoice choose_bag_topics(const std::string& path, const std::vector<BagT
   return choice;
 }
 
-BagMeasurementAssembler::BagMeasurementAssembler(BagReaderOptions options,
-                                                 BagRangeOverride ranges)
+BagMeasurementAssembler::BagMeasurementAssembler(BagReaderOptions options, BagRangeOverride ranges)
     : options_(std::move(options)), ranges_(ranges) {
   options_.validate();
   base_frame_ = options_.base_frame;

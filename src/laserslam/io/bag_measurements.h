@@ -80,7 +80,8 @@ struct BagTopicChoice {
   // The role of a topic of `type` ("scan", ..., "tf", or "" when it is not read).
   std::string role(const std::string& topic, const std::string& type) const;
 };
-BagTopicChoice choose_bag_topics(const std::string& path, const std::vector<BagTopicSummary>& topics,
+BagTopicChoice choose_bag_topics(const std::string& path,
+                                 const std::vector<BagTopicSummary>& topics,
                                  const BagTopics& wanted);
 
 // Turns a bag's decoded messages into measurements, whatever the bag's format: scans wait for the

@@ -90,8 +90,7 @@ class CdrDecoder {
     const auto kind = static_cast<unsigned char>(bytes[1]);
     if (bytes[0] != 0 || kind > 1) {
       fail("CDR encapsulation " + std::to_string(static_cast<unsigned char>(bytes[0])) + "/" +
-                   std::to_string(kind) +
-                   " is not plain CDR (00 00 big-endian or 00 01 little-endian)");
+           std::to_string(kind) + " is not plain CDR (00 00 big-endian or 00 01 little-endian)");
     }
     little_endian_ = kind == 1;
     body_ = bytes.substr(4);
@@ -128,14 +127,14 @@ class CdrDecoder {
       count = integer<std::uint32_t>();
       if (field.array == MsgArray::kBounded && count > field.array_size) {
         fail("holds " + std::to_string(count) + " elements, its bound is " +
-                       std::to_string(field.array_size));
+             std::to_string(field.array_size));
       }
     }
     // Every element takes at least one byte: a count beyond the bytes left is corrupt (and must
     // not reserve memory for it).
     if (count > body_.size() - at_) {
       fail("declares " + std::to_string(count) + " elements, more than the " +
-                     std::to_string(body_.size() - at_) + " bytes left");
+           std::to_string(body_.size() - at_) + " bytes left");
     }
     MsgValue array;
     array.kind_ = MsgValue::Kind::kArray;
@@ -262,7 +261,7 @@ class CdrDecoder {
   void need(std::size_t count) const {
     if (count > body_.size() - at_) {
       fail("the message ends here (needs " + std::to_string(count) + " bytes at byte " +
-                     std::to_string(at_ + 4) + " of " + std::to_string(body_.size() + 4) + ")");
+           std::to_string(at_ + 4) + " of " + std::to_string(body_.size() + 4) + ")");
     }
   }
   // The field being read, as "header.stamp" or "transforms[2].child_frame_id", built only

@@ -49,7 +49,7 @@ class MsgValue {
   std::string string_;
   std::vector<float> float32s_;  // kArray of float32
   bool is_float32_array_ = false;
-  std::vector<MsgValue> items_;             // array elements, or struct fields
+  std::vector<MsgValue> items_;                // array elements, or struct fields
   const MsgDefinition* definition_ = nullptr;  // structs
 };
 

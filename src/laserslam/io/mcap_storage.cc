@@ -68,7 +68,8 @@ void McapStorage::scan_for_topics() {
   std::uint64_t last = 0;
   while (const auto message = scan.next()) {
     if (topic_of_channel_.count(message->channel_id) == 0) {
-      add_channel(*scan.channel(message->channel_id), scan.schema(scan.channel(message->channel_id)->schema_id));
+      add_channel(*scan.channel(message->channel_id),
+                  scan.schema(scan.channel(message->channel_id)->schema_id));
     }
     ++counts[message->channel_id];
     first = std::min(first, message->log_time);

@@ -53,7 +53,8 @@ void Writer::write(std::uint16_t channel_id, std::uint64_t log_time_ns, std::str
   auto& index = chunk_indexes_by_channel_[channel_id];
   index.channel_id = channel_id;
   index.records.emplace_back(log_time_ns, chunk_.size());
-  append_record(chunk_, Message{channel_id, sequences_[channel_id]++, log_time_ns, log_time_ns, data});
+  append_record(chunk_,
+                Message{channel_id, sequences_[channel_id]++, log_time_ns, log_time_ns, data});
   if (statistics_.message_count == 0 || log_time_ns < statistics_.message_start_time)
     statistics_.message_start_time = log_time_ns;
   statistics_.message_end_time = std::max(statistics_.message_end_time, log_time_ns);
@@ -99,8 +100,8 @@ void Writer::finish() {
     if (records.empty()) return;
     const std::uint64_t start = summary_start + summary.size();
     for (const auto& record : records) append_record(summary, record);
-    offsets.push_back({static_cast<std::uint8_t>(opcode), start,
-                       summary_start + summary.size() - start});
+    offsets.push_back(
+        {static_cast<std::uint8_t>(opcode), start, summary_start + summary.size() - start});
   };
   group(Opcode::kSchema, schemas_);
   group(Opcode::kChannel, channels_);
@@ -111,8 +112,8 @@ void Writer::finish() {
   // The footer's CRC covers the summary, the summary offsets and the footer up to the CRC.
   std::string footer;
   append_record(footer, Footer{summary_start, summary_offset_start, 0});
-  const std::uint32_t summary_crc = crc32(std::string_view(footer).substr(0, footer.size() - 4),
-                                          crc32(summary));
+  const std::uint32_t summary_crc =
+      crc32(std::string_view(footer).substr(0, footer.size() - 4), crc32(summary));
   footer.clear();
   append_record(footer, Footer{summary_start, summary_offset_start, summary_crc});
   emit_bytes(summary);

@@ -48,7 +48,8 @@ std::uint16_t Ros2LogWriter::channel(const std::string& topic, const std::string
   if (found != channels_.end()) return found->second;
   auto schema = schemas_.find(type);
   if (schema == schemas_.end())
-    schema = schemas_.emplace(type, writer_.add_schema(type, "ros2msg", ros2_definition(type))).first;
+    schema =
+        schemas_.emplace(type, writer_.add_schema(type, "ros2msg", ros2_definition(type))).first;
   const std::uint16_t id = writer_.add_channel(schema->second, topic, "cdr");
   channels_.emplace(topic, id);
   return id;
@@ -80,7 +81,8 @@ void Ros2LogWriter::write(const Measurement& measurement) {
 void Ros2LogWriter::write_scan(const LaserScan& scan) {
   auto topic = scan_topics_.find(scan.sensor);
   if (topic == scan_topics_.end())
-    topic = scan_topics_.emplace(scan.sensor, scan_topic_for(scan.sensor, scan_topics_.empty())).first;
+    topic =
+        scan_topics_.emplace(scan.sensor, scan_topic_for(scan.sensor, scan_topics_.empty())).first;
   const std::string frame = laser_frame_for(topic->second);
   const std::uint64_t stamp = stamp_ns(scan.timestamp_s);
   const auto published = published_offsets_.find(frame);
@@ -107,8 +109,7 @@ void Ros2LogWriter::write_map(const OccupancyGridMessage& grid, const std::strin
                 encode_occupancy_grid(grid));
 }
 
-void Ros2LogWriter::write_path(double stamp_s, const Trajectory& poses,
-                               const std::string& topic) {
+void Ros2LogWriter::write_path(double stamp_s, const Trajectory& poses, const std::string& topic) {
   writer_.write(channel(topic, "nav_msgs/msg/Path"), stamp_ns(stamp_s),
                 encode_path(stamp_s, options_.map_frame, poses));
 }

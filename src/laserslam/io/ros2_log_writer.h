@@ -44,8 +44,8 @@ class Ros2LogWriter {
 
   mcap::Writer& writer_;
   Ros2LogWriterOptions options_;
-  std::map<std::string, std::uint16_t> schemas_;   // by type
-  std::map<std::string, std::uint16_t> channels_;  // by topic
+  std::map<std::string, std::uint16_t> schemas_;    // by type
+  std::map<std::string, std::uint16_t> channels_;   // by topic
   std::map<std::string, std::string> scan_topics_;  // sensor → topic
   std::map<std::string, Pose2> published_offsets_;  // laser frame → last mounting on /tf
   std::size_t skipped_ = 0;

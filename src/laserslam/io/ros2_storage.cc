@@ -28,14 +28,15 @@ bool is_ros2_bag(const std::filesystem::path& path) {
   if (path.filename() == "metadata.yaml") return true;
   const std::string head = head_of(path, 16);
   return head.substr(0, mcap::kMagic.size()) == mcap::kMagic ||
-         head == std::string_view("SQLite format 3\0", 16) ||
-         path.extension() == ".db3" || path.extension() == ".mcap";
+         head == std::string_view("SQLite format 3\0", 16) || path.extension() == ".db3" ||
+         path.extension() == ".mcap";
 }
 
 std::unique_ptr<Ros2Storage> open_ros2_storage(const std::filesystem::path& path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) return std::make_unique<Rosbag2Folder>(path);
-  if (path.filename() == "metadata.yaml") return std::make_unique<Rosbag2Folder>(path.parent_path());
+  if (path.filename() == "metadata.yaml")
+    return std::make_unique<Rosbag2Folder>(path.parent_path());
   const std::string head = head_of(path, mcap::kMagic.size());
   if (head == mcap::kMagic || path.extension() == ".mcap")
     return std::make_unique<McapStorage>(path.string());

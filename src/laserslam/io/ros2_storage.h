@@ -13,15 +13,15 @@ namespace laserslam {
 // A topic of a ROS 2 bag, whatever its storage.
 struct Ros2Topic {
   std::string name;
-  std::string type;                     // e.g. sensor_msgs/msg/LaserScan
-  std::string serialization = "cdr";    // message encoding
-  std::string schema_encoding;          // "ros2msg", or "" when the bag carries no definition
-  std::string schema;                   // the definition text
+  std::string type;                       // e.g. sensor_msgs/msg/LaserScan
+  std::string serialization = "cdr";      // message encoding
+  std::string schema_encoding;            // "ros2msg", or "" when the bag carries no definition
+  std::string schema;                     // the definition text
   std::optional<std::uint64_t> messages;  // when the bag's index says
 };
 
 struct Ros2Message {
-  std::size_t topic = 0;         // index into topics()
+  std::size_t topic = 0;          // index into topics()
   std::uint64_t log_time_ns = 0;  // the recorder's receive time
   std::string_view data;          // valid until the next call to next()
 };

@@ -63,7 +63,7 @@ struct RosNavSatFix {
   int status = 0;  // NavSatStatus: -1 no fix, 0 fix, 1 SBAS fix, 2 GBAS fix
   double latitude_deg = 0.0;
   double longitude_deg = 0.0;
-  double altitude_m = 0.0;  // above the WGS 84 ellipsoid
+  double altitude_m = 0.0;                      // above the WGS 84 ellipsoid
   std::array<double, 9> position_covariance{};  // m², east-north-up
   int position_covariance_type = 0;             // 0 unknown, 1 approximated, 2 diagonal, 3 known
 };

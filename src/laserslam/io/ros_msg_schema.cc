@@ -90,7 +90,8 @@ class DefinitionParser {
         field.array = MsgArray::kUnbounded;
       } else if (size.substr(0, 2) == "<=") {
         field.array = MsgArray::kBounded;
-        if (!parse_size(size.substr(2), field.array_size)) fail("bad array bound in " + std::string(type));
+        if (!parse_size(size.substr(2), field.array_size))
+          fail("bad array bound in " + std::string(type));
       } else {
         field.array = MsgArray::kFixed;
         if (!parse_size(size, field.array_size)) fail("bad array size in " + std::string(type));
@@ -119,8 +120,7 @@ class DefinitionParser {
 
 bool is_separator(std::string_view line) {
   line = trim(line);
-  return line.size() >= 3 &&
-         std::all_of(line.begin(), line.end(), [](char c) { return c == '='; });
+  return line.size() >= 3 && std::all_of(line.begin(), line.end(), [](char c) { return c == '='; });
 }
 
 std::string package_of(const std::string& type) { return type.substr(0, type.find('/')); }
@@ -188,8 +188,7 @@ void MsgSchema::resolve() {
 }
 
 // ROS messages cannot contain themselves; a schema that says so would recurse without end.
-void MsgSchema::check_acyclic(const MsgDefinition& definition,
-                              std::set<const MsgDefinition*>& done,
+void MsgSchema::check_acyclic(const MsgDefinition& definition, std::set<const MsgDefinition*>& done,
                               std::vector<const MsgDefinition*>& path) const {
   if (done.count(&definition) != 0) return;
   if (std::find(path.begin(), path.end(), &definition) != path.end()) {

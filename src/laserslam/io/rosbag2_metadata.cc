@@ -34,19 +34,23 @@ Rosbag2Metadata parse_rosbag2_metadata(const std::string& name, std::string_view
   auto field = [&](const char* key) { return info[key]; };
   if (field("version")) metadata.version = scalar<int>(field("version"), name, "version");
   if (field("storage_identifier"))
-    metadata.storage_identifier = scalar<std::string>(field("storage_identifier"), name, "storage_identifier");
+    metadata.storage_identifier =
+        scalar<std::string>(field("storage_identifier"), name, "storage_identifier");
   if (field("starting_time") && field("starting_time")["nanoseconds_since_epoch"]) {
     metadata.starting_time_ns = scalar<std::uint64_t>(
         field("starting_time")["nanoseconds_since_epoch"], name, "starting_time");
   }
   if (field("duration") && field("duration")["nanoseconds"])
-    metadata.duration_ns = scalar<std::uint64_t>(field("duration")["nanoseconds"], name, "duration");
+    metadata.duration_ns =
+        scalar<std::uint64_t>(field("duration")["nanoseconds"], name, "duration");
   if (field("message_count"))
     metadata.message_count = scalar<std::uint64_t>(field("message_count"), name, "message_count");
   if (field("compression_format"))
-    metadata.compression_format = scalar<std::string>(field("compression_format"), name, "compression_format");
+    metadata.compression_format =
+        scalar<std::string>(field("compression_format"), name, "compression_format");
   if (field("compression_mode"))
-    metadata.compression_mode = scalar<std::string>(field("compression_mode"), name, "compression_mode");
+    metadata.compression_mode =
+        scalar<std::string>(field("compression_mode"), name, "compression_mode");
   const YAML::Node files = field("relative_file_paths");
   if (!files || !files.IsSequence() || files.size() == 0) {
     throw InputError(name, 0, "relative_file_paths", "missing or empty (the bag names no files)");
@@ -57,12 +61,14 @@ Rosbag2Metadata parse_rosbag2_metadata(const std::string& name, std::string_view
   if (topics && topics.IsSequence()) {
     for (const auto& entry : topics) {
       const YAML::Node topic = entry["topic_metadata"];
-      if (!topic || !topic.IsMap()) throw InputError(name, entry.Mark().line + 1, "topic_metadata", "missing");
+      if (!topic || !topic.IsMap())
+        throw InputError(name, entry.Mark().line + 1, "topic_metadata", "missing");
       Rosbag2Metadata::Topic t;
       t.name = scalar<std::string>(topic["name"], name, "topic_metadata.name");
       t.type = scalar<std::string>(topic["type"], name, "topic_metadata.type");
       if (topic["serialization_format"])
-        t.serialization_format = scalar<std::string>(topic["serialization_format"], name, "serialization_format");
+        t.serialization_format =
+            scalar<std::string>(topic["serialization_format"], name, "serialization_format");
       if (entry["message_count"])
         t.message_count = scalar<std::uint64_t>(entry["message_count"], name, "message_count");
       metadata.topics.push_back(std::move(t));

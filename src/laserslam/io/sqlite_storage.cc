@@ -83,8 +83,8 @@ void SqliteStorage::read_topics() {
 }
 
 void SqliteStorage::read_definitions() {
-  const Statement query{prepare(
-      "SELECT topic_type, encoding, encoded_message_definition FROM message_definitions")};
+  const Statement query{
+      prepare("SELECT topic_type, encoding, encoded_message_definition FROM message_definitions")};
   while (sqlite3_step(query.statement) == SQLITE_ROW) {
     const std::string type = column_text(query.statement, 0);
     for (Ros2Topic& topic : topics_) {
@@ -125,7 +125,8 @@ std::optional<Ros2Message> SqliteStorage::next() {
     }
     const auto* blob = static_cast<const char*>(sqlite3_column_blob(messages_, 2));
     const auto size = static_cast<std::size_t>(sqlite3_column_bytes(messages_, 2));
-    return Ros2Message{topic->second, static_cast<std::uint64_t>(sqlite3_column_int64(messages_, 1)),
+    return Ros2Message{topic->second,
+                       static_cast<std::uint64_t>(sqlite3_column_int64(messages_, 1)),
                        std::string_view(blob == nullptr ? "" : blob, size)};
   }
 }

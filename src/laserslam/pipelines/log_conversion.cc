@@ -66,8 +66,7 @@ std::string metadata_yaml(const std::string& file, const mcap::Statistics& stati
 
 }  // namespace
 
-LogConversionResult convert_log_to_mcap(MeasurementSource& source,
-                                        const std::filesystem::path& out,
+LogConversionResult convert_log_to_mcap(MeasurementSource& source, const std::filesystem::path& out,
                                         const ProgressCallback& progress) {
   AtomicFile file(out);
   LogConversionResult result = write_mcap(source, file, progress, nullptr, nullptr);

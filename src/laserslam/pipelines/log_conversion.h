@@ -18,8 +18,7 @@ struct LogConversionResult {
 
 // Writes a log (any source: CARMEN, ROS 1 bag, ...) as a ROS 2 MCAP file (Ros2LogWriter: standard
 // definitions, zstd chunks, full summary). The file appears whole or not at all.
-LogConversionResult convert_log_to_mcap(MeasurementSource& source,
-                                        const std::filesystem::path& out,
+LogConversionResult convert_log_to_mcap(MeasurementSource& source, const std::filesystem::path& out,
                                         const ProgressCallback& progress = {});
 
 // The same as a rosbag2 bag folder: `folder`/<name>_0.mcap and the metadata.yaml that

@@ -33,8 +33,8 @@ OccupancyGridMessage occupancy_grid_message(const OccupancyGrid& grid,
   for (int y = raster.height - 1; y >= 0; --y) {
     for (int x = 0; x < raster.width; ++x) {
       const Cell cell = raster.cell_at_pixel(x, y);
-      message.data.push_back(grid.is_known(cell) ? static_cast<std::int8_t>(std::lround(
-                                                       100.0 * grid.probability(cell)))
+      message.data.push_back(grid.is_known(cell) ? static_cast<std::int8_t>(
+                                                       std::lround(100.0 * grid.probability(cell)))
                                                  : std::int8_t{-1});
     }
   }
@@ -42,8 +42,8 @@ OccupancyGridMessage occupancy_grid_message(const OccupancyGrid& grid,
 }
 
 void write_run_mcap(const std::filesystem::path& path, MeasurementSource& log,
-                    const Trajectory& trajectory, TrajectoryFrame frame,
-                    const OccupancyGrid& grid, const MapExportOptions& options) {
+                    const Trajectory& trajectory, TrajectoryFrame frame, const OccupancyGrid& grid,
+                    const MapExportOptions& options) {
   AtomicFile file(path);
   mcap::Writer writer(file.stream());
   Ros2LogWriter out(writer);

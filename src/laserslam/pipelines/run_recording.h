@@ -24,7 +24,7 @@ enum class TrajectoryFrame { kBase, kLaser };
 // each scan from the trajectory, the trajectory as nav_msgs/msg/Path on /trajectory, and the
 // final map on /map. Written atomically.
 void write_run_mcap(const std::filesystem::path& path, MeasurementSource& log,
-                    const Trajectory& trajectory, TrajectoryFrame frame,
-                    const OccupancyGrid& grid, const MapExportOptions& options);
+                    const Trajectory& trajectory, TrajectoryFrame frame, const OccupancyGrid& grid,
+                    const MapExportOptions& options);
 
 }  // namespace laserslam
