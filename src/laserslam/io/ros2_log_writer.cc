@@ -18,13 +18,6 @@ std::string lower(std::string text) {
   return text;
 }
 
-Eigen::Isometry3d isometry(const Pose2& pose) {
-  Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
-  transform.translate(Eigen::Vector3d(pose.x(), pose.y(), 0.0));
-  transform.rotate(Eigen::AngleAxisd(pose.theta(), Eigen::Vector3d::UnitZ()));
-  return transform;
-}
-
 }  // namespace
 
 std::string scan_topic_for(const std::string& sensor, bool first) {
@@ -91,7 +84,7 @@ void Ros2LogWriter::write_scan(const LaserScan& scan) {
         published->second.theta() == scan.laser_offset.theta())) {
     writer_.write(channel("/tf", kTf), stamp,
                   encode_tf_message({{scan.timestamp_s, options_.base_frame, frame,
-                                      isometry(scan.laser_offset)}}));
+                                      isometry_of(scan.laser_offset)}}));
     published_offsets_[frame] = scan.laser_offset;
   }
   writer_.write(channel(topic->second, kLaserScan), stamp, encode_laser_scan(scan, frame));

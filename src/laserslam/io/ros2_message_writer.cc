@@ -42,6 +42,13 @@ void put_zeros(CdrWriter& w, std::size_t count) {
 
 }  // namespace
 
+Eigen::Isometry3d isometry_of(const Pose2& pose) {
+  Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
+  transform.translate(Eigen::Vector3d(pose.x(), pose.y(), 0.0));
+  transform.rotate(Eigen::AngleAxisd(pose.theta(), Eigen::Vector3d::UnitZ()));
+  return transform;
+}
+
 std::uint64_t stamp_ns(double stamp_s) {
   return stamp_s <= 0.0 ? 0 : static_cast<std::uint64_t>(std::llround(stamp_s * 1e9));
 }

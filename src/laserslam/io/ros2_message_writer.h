@@ -44,6 +44,9 @@ std::string encode_occupancy_grid(const OccupancyGridMessage& grid);
 // Planar poses as geometry_msgs/Pose: z = 0, rotation about z.
 std::string encode_path(double stamp_s, const std::string& frame_id, const Trajectory& poses);
 
+// A planar pose as a 3D transform (z = 0, rotation about z), e.g. for FrameTransform.
+Eigen::Isometry3d isometry_of(const Pose2& pose);
+
 // Seconds as ns (rounded), and as builtin_interfaces/Time.
 std::uint64_t stamp_ns(double stamp_s);
 

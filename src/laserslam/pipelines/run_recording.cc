@@ -7,17 +7,6 @@
 #include "laserslam/io/ros2_log_writer.h"
 
 namespace laserslam {
-namespace {
-
-Eigen::Isometry3d isometry(const Pose2& pose) {
-  Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
-  transform.translate(Eigen::Vector3d(pose.x(), pose.y(), 0.0));
-  transform.rotate(Eigen::AngleAxisd(pose.theta(), Eigen::Vector3d::UnitZ()));
-  return transform;
-}
-
-}  // namespace
-
 OccupancyGridMessage occupancy_grid_message(const OccupancyGrid& grid,
                                             const MapExportOptions& options, double stamp_s) {
   const MapRaster raster = raster_for(grid, options);
@@ -53,7 +42,7 @@ void write_run_mcap(const std::filesystem::path& path, MeasurementSource& log,
       if (const auto pose = pose_at(trajectory, scan->timestamp_s)) {
         const Pose2 base =
             frame == TrajectoryFrame::kBase ? *pose : *pose * scan->laser_offset.inverse();
-        out.write_transforms({{scan->timestamp_s, "map", "base_link", isometry(base)}});
+        out.write_transforms({{scan->timestamp_s, "map", "base_link", isometry_of(base)}});
       }
     }
     last_stamp_s = std::max(last_stamp_s, timestamp_of(*measurement));
