@@ -7,6 +7,7 @@
 #include "laserslam/io/ros2_log_writer.h"
 
 namespace laserslam {
+
 OccupancyGridMessage occupancy_grid_message(const OccupancyGrid& grid,
                                             const MapExportOptions& options, double stamp_s) {
   const MapRaster raster = raster_for(grid, options);
