@@ -12,7 +12,9 @@ if [ ! -d "$here/node_modules/@mcap/core" ]; then
 fi
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-zcat "$log" | grep -v '^#' | head -300 > "$work/segment.log"
+# head closes the pipe early: zcat's SIGPIPE is expected, not a failure.
+zcat "$log" | grep -v '^#' | head -300 > "$work/segment.log" || true
+[ -s "$work/segment.log" ] || { echo "no scans read from $log"; exit 1; }
 "$cli" slam --log "$work/segment.log" --config "$here/../../configs/slam.yaml" \
   --out "$work/out" --particles 4 --quiet
 node "$here/decode_run.mjs" "$work/out/run.mcap" "$work/out/map.pgm"
