@@ -14,7 +14,8 @@ enum class ChunkContainer {
 
 // Decompresses the data of a chunk into `out`, which is resized to `uncompressed_size` (the
 // chunk header's). Returns an empty string on success, else what went wrong (for the caller's
-// error), e.g. an unknown compression name.
+// error), e.g. an unknown compression name. A declared size the data cannot hold is refused
+// before it is allocated: a hostile header must not make a small file take a gigabyte.
 std::string decompress_chunk(ChunkContainer container, std::string_view compression,
                              std::string_view data, std::size_t uncompressed_size,
                              std::vector<char>& out);

@@ -1,11 +1,15 @@
 #include "laserslam/pipelines/slam_state.h"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
+#include <system_error>
 #include <vector>
 
 #include "laserslam/common/error.h"
@@ -79,6 +83,14 @@ class StateReader {
     }
   }
   bool at_end() { return in_.peek() == std::char_traits<char>::eof(); }
+  // Throws unless `count` records of `bytes` each fit in what is left of the file (before
+  // memory is set aside for them).
+  void require_records(std::uint64_t count, std::uint64_t bytes, const std::string& what) {
+    std::error_code error;
+    const auto size = std::filesystem::file_size(path_, error);
+    const auto at = static_cast<std::uint64_t>(in_.tellg());
+    if (error || at > size || count > (size - at) / bytes) fail(what, "state file cut short");
+  }
 
  private:
   std::string path_;
@@ -171,10 +183,27 @@ SlamState read_slam_state(const std::filesystem::path& path) {
   const auto tiles = reader.number<std::size_t>("tiles");
   const auto poses = reader.number<std::size_t>("trajectory");
   if (reader.line() != "end") reader.fail("header", "expected 'end'");
+  constexpr std::uint64_t kTileRecordBytes = 8 + sizeof(CellValue) * kTileSize * kTileSize;
+  reader.require_records(tiles, kTileRecordBytes, "tiles");
+  reader.require_records(poses, 4 * sizeof(double), "trajectory");
   std::vector<CellValue> cells(static_cast<std::size_t>(kTileSize * kTileSize));
+  Cell tile_min{std::numeric_limits<int>::max(), std::numeric_limits<int>::max()};
+  Cell tile_max{std::numeric_limits<int>::min(), std::numeric_limits<int>::min()};
   for (std::size_t t = 0; t < tiles; ++t) {
     const auto tx = reader.get<std::int32_t>("tiles");
     const auto ty = reader.get<std::int32_t>("tiles");
+    // Cell indices are int: a tile beyond +-2^24 would overflow them (and is ~10^5 km away).
+    constexpr std::int32_t kMaxTile = 1 << 24;
+    if (tx < -kMaxTile || tx > kMaxTile || ty < -kMaxTile || ty > kMaxTile) {
+      reader.fail("tiles", "tile index out of range");
+    }
+    // The grid's tile table spans the tiles' bounding box: a corrupt file with two tiles far
+    // apart must not make it gigabytes. 2^24 tiles is a 13 km square at 5 cm.
+    tile_min = {std::min(tile_min.x, tx), std::min(tile_min.y, ty)};
+    tile_max = {std::max(tile_max.x, tx), std::max(tile_max.y, ty)};
+    if (std::int64_t{tile_max.x - tile_min.x + 1} * (tile_max.y - tile_min.y + 1) > (1 << 24)) {
+      reader.fail("tiles", "the tiles span more than 2^24 tiles");
+    }
     reader.read_bytes(cells.data(), cells.size() * sizeof(CellValue), "tiles");
     const Cell low{tx * kTileSize, ty * kTileSize};
     state.grid.reserve(low, {low.x + kTileSize - 1, low.y + kTileSize - 1});
