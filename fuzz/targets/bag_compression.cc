@@ -44,8 +44,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       choice < fuzz::kMcapFirst ? ChunkContainer::kRosBag : ChunkContainer::kMcap;
   const std::size_t uncompressed = data[1] | (data[2] << 8U) | (data[3] << 16U);
   std::vector<char> out;
-  const std::string error = decompress_chunk(
-      container, compression, {reinterpret_cast<const char*>(data) + 4, size - 4}, uncompressed, out);
+  const std::string error =
+      decompress_chunk(container, compression, {reinterpret_cast<const char*>(data) + 4, size - 4},
+                       uncompressed, out);
   if (error.find('\n') != std::string::npos || (error.empty() && out.size() != uncompressed)) {
     std::fprintf(stderr, "bag_compression: bad result [%s]\n", error.c_str());
     std::abort();

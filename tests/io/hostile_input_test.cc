@@ -31,14 +31,16 @@ TEST(BagChunkDecompression, DeclaredSizeBeyondTheDataIsRefusedBeforeAllocating) 
     SCOPED_TRACE(compression);
     std::vector<char> out;
     const std::string problem =
-        decompress_chunk(ChunkContainer::kRosBag, compression, testing::compress_chunk(compression, plain), kGiB, out);
+        decompress_chunk(ChunkContainer::kRosBag, compression,
+                         testing::compress_chunk(compression, plain), kGiB, out);
     EXPECT_FALSE(problem.empty());
     EXPECT_LT(out.capacity(), std::size_t{16} << 20U);  // not the gigabyte the header claims
   }
   std::vector<char> out;
   EXPECT_EQ(decompress_chunk(ChunkContainer::kRosBag, "none", plain, kGiB, out),
             "uncompressed chunk holds 1000 bytes, its header declares 1073741824");
-  EXPECT_EQ(decompress_chunk(ChunkContainer::kRosBag, "bz2", testing::compress_chunk("bz2", plain), kGiB, out),
+  EXPECT_EQ(decompress_chunk(ChunkContainer::kRosBag, "bz2", testing::compress_chunk("bz2", plain),
+                             kGiB, out),
             "bz2 data decompresses to 1000 bytes, the chunk declares 1073741824");
   EXPECT_EQ(decompress_chunk(ChunkContainer::kRosBag, "zstd", plain, kGiB, out),
             "unknown compression 'zstd' (expected none, bz2 or lz4)");

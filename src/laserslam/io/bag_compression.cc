@@ -126,7 +126,8 @@ std::string zstd_decompress(std::string_view data, std::size_t declared, std::ve
     }
     if (hint == 0 && in.pos == in.size) break;  // the last frame is complete
     if (to.pos == to.size) {
-      if (to.size == capacity) return "zstd data decompresses to more than the chunk's declared size";
+      if (to.size == capacity)
+        return "zstd data decompresses to more than the chunk's declared size";
       out.resize(std::min(capacity, 2 * out.size()));
       to = {out.data(), out.size(), to.pos};
     } else if (in.pos == in.size) {
