@@ -34,6 +34,16 @@ laserslam_fuzz_target(lawn_input SOURCES targets/lawn_input.cc ${pipelines}/lawn
 laserslam_fuzz_target(slam_state SOURCES targets/slam_state.cc ${pipelines}/slam_state.cc
                       DEPS laserslam_grid)
 laserslam_fuzz_target(device_telegrams SOURCES targets/device_telegrams.cc DEPS laserslam_devices)
+# ROS 2 bags; the MCAP seeds include the conformance suite's files, laid out again from their
+# .json by the tests' rebuilder (the suite's .mcap are Git LFS pointers).
+add_library(laserslam_fuzz_mcap_rebuild STATIC
+            "${PROJECT_SOURCE_DIR}/tests/io/mcap_conformance_rebuild.cc")
+target_include_directories(laserslam_fuzz_mcap_rebuild PUBLIC "${PROJECT_SOURCE_DIR}/tests")
+target_link_libraries(laserslam_fuzz_mcap_rebuild PUBLIC laserslam_io nlohmann_json::nlohmann_json
+                      PRIVATE laserslam_flags)
+laserslam_fuzz_target(mcap SOURCES targets/mcap.cc DEPS laserslam_fuzz_mcap_rebuild)
+laserslam_fuzz_target(cdr SOURCES targets/cdr.cc DEPS laserslam_io)
+laserslam_fuzz_target(rosbag2_metadata SOURCES targets/rosbag2_metadata.cc DEPS laserslam_io)
 
 # The list scripts/fuzz runs.
 get_property(targets GLOBAL PROPERTY LASERSLAM_FUZZ_TARGETS)
