@@ -1,7 +1,8 @@
 include(GoogleTest)
 
 add_library(laserslam_test_support STATIC support/test_support.cc support/synthetic_world.cc
-                                          support/synthetic_scene.cc support/bag_writer.cc)
+                                          support/synthetic_scene.cc support/bag_writer.cc
+                                          support/run_mcap_reader.cc)
 target_include_directories(laserslam_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(laserslam_test_support PUBLIC laserslam GTest::gtest PRIVATE laserslam_flags)
 target_compile_definitions(laserslam_test_support PRIVATE

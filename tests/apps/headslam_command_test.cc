@@ -12,6 +12,7 @@
 #include "laserslam/io/metrics.h"
 #include "laserslam/io/tum_file.h"
 #include "laserslam/pipelines/headslam_presets.h"
+#include "support/run_mcap_reader.h"
 #include "support/test_support.h"
 
 namespace laserslam {
@@ -205,6 +206,13 @@ TEST(HeadSlamCommand, MapsASimulatedWalkFromFiles) {
     EXPECT_TRUE(std::filesystem::is_regular_file(out / file)) << file;
   }
   EXPECT_EQ(read_tum(out / "trajectory.tum").size(), walk.scans);
+  // run.mcap: the laser and IMU logs merged, the trajectory, the final map.
+  const testing::DecodedRun run = testing::read_run_mcap(out / "run.mcap");
+  EXPECT_EQ(run.messages.at("/scan"), walk.scans);
+  EXPECT_GT(run.messages.at("/imu"), walk.scans);
+  testing::expect_path_matches_tum(run, out / "trajectory.tum");
+  ASSERT_EQ(run.maps.size(), 1U);
+  testing::expect_grid_matches_map_files(run.maps.back(), out);
 }
 
 // Runs headslam on the walk with one input replaced; expects a one-line error containing

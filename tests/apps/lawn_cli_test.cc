@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "support/run_mcap_reader.h"
 #include "support/test_support.h"
 
 namespace laserslam {
@@ -49,6 +50,14 @@ TEST(LawnCli, MapsTheSimulatedLawnWithLayersObjectsAndMetrics) {
   const std::string metrics = read_text_file(dir / "out" / "metrics.json");
   EXPECT_NE(metrics.find("\"tilted_scans\": 108"), std::string::npos) << metrics;
   EXPECT_NE(metrics.find("\"level_scans\": 18"), std::string::npos) << metrics;
+  // run.mcap: every scan, GPS fix and IMU sample, the stations as the trajectory, the level map.
+  const testing::DecodedRun run = testing::read_run_mcap(dir / "out" / "run.mcap");
+  EXPECT_EQ(run.messages.at("/scan"), 126U);
+  EXPECT_GT(run.messages.at("/gps/fix"), 0U);
+  EXPECT_GT(run.messages.at("/imu"), 0U);
+  testing::expect_path_matches_tum(run, dir / "out" / "stations.tum");
+  ASSERT_EQ(run.maps.size(), 1U);
+  testing::expect_grid_matches_map_files(run.maps.back(), dir / "out");
 }
 
 // metrics.json's number under `key` (the flat file, one key a line).

@@ -2,8 +2,10 @@
 // logs, bad options) as one clear line, a distinct exit code and no output folder.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "support/run_mcap_reader.h"
 #include "support/test_support.h"
 
 namespace laserslam {
@@ -105,6 +107,16 @@ TEST(WheelchairCli, LandmarksAndFastSlamOnASimulatedLog) {
     EXPECT_EQ(landmarks_json.at("landmarks").size(), m.at("landmarks_mapped").get<std::size_t>());
     const std::string tum = read_text_file(out / "trajectory.tum");
     EXPECT_EQ(std::count(tum.begin(), tum.end(), '\n'), scans + 1);  // a header line
+    // run.mcap: the scans, the estimate, the grid, and the grid as it grew (one a minute).
+    const testing::DecodedRun run = testing::read_run_mcap(out / "run.mcap");
+    EXPECT_EQ(run.messages.at("/scan"), static_cast<std::size_t>(scans));
+    testing::expect_path_matches_tum(run, out / "trajectory.tum");
+    const double duration_s = run.path.back().timestamp_s - run.path.front().timestamp_s;
+    ASSERT_EQ(run.maps.size(), static_cast<std::size_t>(std::ceil(duration_s / 60.0)));
+    testing::expect_grid_matches_map_files(run.maps.back(), out, "grid");
+    for (std::size_t i = 1; i < run.maps.size(); ++i) {
+      EXPECT_GE(run.maps[i].known_cells(), run.maps[i - 1].known_cells());
+    }
   }
 }
 

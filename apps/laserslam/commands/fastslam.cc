@@ -7,6 +7,7 @@
 #include "laserslam/io/log_source.h"
 #include "laserslam/pipelines/fastslam_job.h"
 #include "laserslam/pipelines/landmark_truth.h"
+#include "laserslam/pipelines/run_recording.h"
 #include "laserslam/sim/scenarios.h"
 
 namespace laserslam::cli {
@@ -55,6 +56,11 @@ void run_fastslam(const FastSlamArguments& arguments, const FastSlamJobOptions& 
   progress.finish();
   report_log_warnings(*source);
   write_fastslam_outputs(arguments.out, result, options, truth ? &*truth : nullptr);
+  write_run_mcap(
+      std::filesystem::path(arguments.out) / "run.mcap",
+      {open_log(arguments.log, log_options).get()},
+      {result.estimate, TrajectoryFrame::kBase, result.map, options.map_export, options.mapper},
+      options.run_mcap);
   if (!arguments.quiet) print_summary(result.metrics, arguments.out);
 }
 

@@ -8,6 +8,7 @@
 #include "laserslam/io/marker_file.h"
 #include "laserslam/pipelines/headslam_outputs.h"
 #include "laserslam/pipelines/headslam_presets.h"
+#include "laserslam/pipelines/run_recording.h"
 
 namespace laserslam::cli {
 namespace {
@@ -72,6 +73,18 @@ void add_headslam_command(CLI::App& app) {
     }
     result.metrics.set("peak_rss_mib", static_cast<double>(peak_rss_kib()) / 1024.0);
     write_headslam_outputs(arguments->out, result, options, report);
+    // The map is built from the scans projected by the IMU's attitude: no snapshots to replay.
+    const auto laser_again = open_log(arguments->log, arguments->topics.options());
+    std::vector<MeasurementSource*> logs = {laser_again.get()};
+    std::unique_ptr<MeasurementSource> imu_again;
+    if (!std::filesystem::equivalent(arguments->imu, arguments->log)) {
+      imu_again = open_log(arguments->imu, arguments->topics.options());
+      logs.push_back(imu_again.get());
+    }
+    write_run_mcap(
+        std::filesystem::path(arguments->out) / "run.mcap", logs,
+        {result.trajectory, TrajectoryFrame::kBase, result.grid, options.map_export, std::nullopt},
+        options.run_mcap);
     if (!arguments->quiet) {
       std::printf("%zu scans, %zu updates, %zu steps, %.1f s", result.statistics.scans,
                   result.statistics.updates, result.steps.size(),

@@ -1,6 +1,7 @@
 // laserslam lawn --input DIR --out DIR: lawn-mower mapping with 3D perception from the laser log
 // (with GIMBAL lines), the GPS log and the IMU log of a folder.
 // laserslam experiment lawn --out DIR: the thesis's two experiments on the simulated lawn.
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "laserslam/pipelines/lawn_input.h"
 #include "laserslam/pipelines/lawn_job.h"
 #include "laserslam/pipelines/lawn_truth.h"
+#include "laserslam/pipelines/run_recording.h"
 
 namespace laserslam::cli {
 namespace {
@@ -25,6 +27,7 @@ namespace {
 struct LawnCommandOptions {
   LawnInputOptions input;
   LawnJobOptions job;
+  RunRecordingOptions run_mcap;
 
   LawnCommandOptions() { job.refine_with_level_scans = true; }
 
@@ -32,10 +35,12 @@ struct LawnCommandOptions {
   void visit(Visitor& v) {
     v("input", input);
     v("job", job);
+    v("run_mcap", run_mcap);
   }
   void validate() const {
     validate_nested(input, "input");
     validate_nested(job, "job");
+    validate_nested(run_mcap, "run_mcap");
   }
 };
 
@@ -77,12 +82,35 @@ MapFrame choose_map_frame(const std::vector<double>& configured,
   return {"enu_first_fix", {}};
 }
 
+// run.mcap: the input's scans, GPS fixes and IMU samples in time order, the stations' poses and
+// the level map. The map is built from the scans projected at each station's 3D pose: no
+// snapshots to replay.
+void write_lawn_run_mcap(const std::filesystem::path& path, const LawnInput& input,
+                         const LawnJobResult& result, const LawnCommandOptions& options) {
+  if (!options.run_mcap.enabled) return;
+  std::vector<Measurement> measurements;
+  measurements.reserve(input.scans.size() + input.fixes.size() + input.imu.size());
+  for (const LawnScan& scan : input.scans) measurements.emplace_back(scan.scan);
+  for (const GpsFix& fix : input.fixes) measurements.emplace_back(fix);
+  for (const ImuSample& sample : input.imu) measurements.emplace_back(sample);
+  std::stable_sort(
+      measurements.begin(), measurements.end(),
+      [](const Measurement& a, const Measurement& b) { return timestamp_of(a) < timestamp_of(b); });
+  RunRecorder recorder(path,
+                       {result.trajectory, TrajectoryFrame::kBase, result.level_map.grid(),
+                        options.job.map_export, std::nullopt},
+                       options.run_mcap);
+  for (const Measurement& measurement : measurements) recorder.write(measurement);
+  recorder.finish();
+}
+
 void run_lawn(const LawnArguments& arguments, bool refine_given) {
   LawnCommandOptions options;
   options = arguments.config.load(options);
   if (arguments.level_only) options.job.use_tilted_scans = false;
   if (refine_given) options.job.refine_with_level_scans = arguments.refine;
-  if (arguments.input.empty() && arguments.log.empty()) throw CLI::RequiredError("--input or --log");
+  if (arguments.input.empty() && arguments.log.empty())
+    throw CLI::RequiredError("--input or --log");
   const bool from_log = !arguments.log.empty();
   const LawnInput input =
       from_log ? collect_lawn_input(*open_log(arguments.log, arguments.topics.options()))
@@ -107,6 +135,7 @@ void run_lawn(const LawnArguments& arguments, bool refine_given) {
   result.metrics.set("map_frame", frame);
   if (truth_comparable) add_truth_metrics(result.metrics, result.objects, scenario->objects);
   write_lawn_outputs(arguments.out, result, options.job);
+  write_lawn_run_mcap(std::filesystem::path(arguments.out) / "run.mcap", input, result, options);
   if (!arguments.quiet) {
     std::size_t low = 0;
     for (const auto& object : result.objects) low += object.layer == LawnLayer::kLowObject;

@@ -7,6 +7,7 @@
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/log_source.h"
 #include "laserslam/pipelines/localize_job.h"
+#include "laserslam/pipelines/run_recording.h"
 
 namespace laserslam::cli {
 namespace {
@@ -69,6 +70,11 @@ void add_localize_command(CLI::App& app) {
     report_log_warnings(*source);
     result.metrics.set("peak_rss_mib", static_cast<double>(peak_rss_kib()) / 1024.0);
     write_localize_job_outputs(arguments->out, result, map, options);
+    write_run_mcap(
+        std::filesystem::path(arguments->out) / "run.mcap",
+        {open_log(arguments->log, arguments->topics.options()).get()},
+        {result.trajectory, TrajectoryFrame::kBase, map, options.map_export, std::nullopt},
+        options.run_mcap);
     if (!arguments->quiet) {
       std::printf("%zu scans localized (%.0f%% tracked), %.1f s; outputs in %s\n",
                   result.statistics.scans, 100.0 * result.metrics.number("tracked_fraction"),

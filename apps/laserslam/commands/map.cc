@@ -69,9 +69,10 @@ void add_map_command(CLI::App& app) {
     }
     write_map_job_outputs(arguments->out, result, options);
     const auto log_again = open_log(arguments->log, log_options);
-    write_run_mcap(std::filesystem::path(arguments->out) / "run.mcap", *log_again,
-                   result.mapper.trajectory(), TrajectoryFrame::kLaser, result.mapper.grid(),
-                   options.map_export);
+    write_run_mcap(std::filesystem::path(arguments->out) / "run.mcap", {log_again.get()},
+                   {result.mapper.trajectory(), TrajectoryFrame::kLaser, result.mapper.grid(),
+                    options.map_export, options.mapper},
+                   options.run_mcap);
     if (!arguments->quiet) {
       std::printf("%zu scans, %zu cells updated, map written to %s\n",
                   result.mapper.scans_inserted(), result.mapper.cells_updated(),

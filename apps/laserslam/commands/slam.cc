@@ -111,8 +111,12 @@ void add_slam_command(CLI::App& app) {
                    bad_lines->bad_lines, bad_lines->first_bad_line_errors.front().c_str());
     }
     write_slam_job_outputs(arguments->out, result, options, open);
-    write_run_mcap(std::filesystem::path(arguments->out) / "run.mcap", *open(), result.trajectory,
-                   TrajectoryFrame::kBase, result.state.grid, options.map_export);
+    write_run_mcap(
+        std::filesystem::path(arguments->out) / "run.mcap", {open().get()},
+        {result.trajectory, TrajectoryFrame::kBase, result.state.grid, options.map_export,
+         KnownPoseMapperOptions{options.slam.grid, options.slam.range_data,
+                                options.slam.sensor_model}},
+        options.run_mcap);
     if (!arguments->quiet) {
       std::printf("%zu scans, %zu updates, %zu resamplings, %.1f s; outputs in %s\n",
                   result.statistics.scans, result.statistics.updates, result.statistics.resamplings,

@@ -22,6 +22,7 @@ void FastSlamJobOptions::validate() const {
   validate_nested(fastslam, "fastslam");
   validate_nested(mapper, "mapper");
   validate_nested(map_export, "map_export");
+  validate_nested(run_mcap, "run_mcap");
   require_positive(landmark_match_distance_m, "landmark_match_distance_m");
 }
 

@@ -9,6 +9,7 @@
 #include "laserslam/grid/map_export.h"
 #include "laserslam/io/metrics.h"
 #include "laserslam/landmarks/landmark_extractor.h"
+#include "laserslam/pipelines/run_recording.h"
 #include "laserslam/sensors/measurement.h"
 #include "laserslam/slam/fastslam.h"
 #include "laserslam/slam/known_pose_mapper.h"
@@ -21,6 +22,7 @@ struct FastSlamJobOptions {
   // The occupancy grid drawn under the landmarks: the scans at the final best path.
   KnownPoseMapperOptions mapper;
   MapExportOptions map_export;
+  RunRecordingOptions run_mcap;
   // Landmark map errors count an estimate as matched within this distance of a true landmark.
   double landmark_match_distance_m = 1.0;
 
@@ -31,6 +33,7 @@ struct FastSlamJobOptions {
     v("fastslam", fastslam);
     v("mapper", mapper);
     v("map_export", map_export);
+    v("run_mcap", run_mcap);
     v("landmark_match_distance_m", landmark_match_distance_m);
   }
   void validate() const;

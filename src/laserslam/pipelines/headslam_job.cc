@@ -52,6 +52,7 @@ void HeadSlamOptions::validate() const {
   filter.motion_source = MotionSource::kOdometry;
   validate_nested(filter, "slam");
   validate_nested(map_export, "map_export");
+  validate_nested(run_mcap, "run_mcap");
 }
 
 HeadSlam::HeadSlam(const HeadSlamOptions& options)

@@ -17,6 +17,7 @@
 #include "laserslam/io/metrics.h"
 #include "laserslam/perception/attitude_projection.h"
 #include "laserslam/perception/step_odometry.h"
+#include "laserslam/pipelines/run_recording.h"
 #include "laserslam/sensors/imu_track.h"
 #include "laserslam/sensors/measurement.h"
 #include "laserslam/slam/rbpf.h"
@@ -78,6 +79,7 @@ struct HeadSlamOptions {
   // ignored).
   RbpfOptions slam;
   MapExportOptions map_export;
+  RunRecordingOptions run_mcap;
 
   template <typename Visitor>
   void visit(Visitor& v) {
@@ -95,6 +97,7 @@ struct HeadSlamOptions {
     v("laser_sensor", laser_sensor);
     v("slam", slam);
     v("map_export", map_export);
+    v("run_mcap", run_mcap);
   }
   void validate() const;
 };

@@ -15,6 +15,7 @@ void LocalizeJobOptions::validate() const {
   require_non_negative(initial_sigma_xy_m, "initial_sigma_xy_m");
   require_non_negative(initial_sigma_theta_rad, "initial_sigma_theta_rad");
   validate_nested(map_export, "map_export");
+  validate_nested(run_mcap, "run_mcap");
 }
 
 LocalizeJobResult run_localize_job(MeasurementSource& source, const OccupancyGrid& map,

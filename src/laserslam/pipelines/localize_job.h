@@ -7,6 +7,7 @@
 #include "laserslam/common/progress.h"
 #include "laserslam/grid/map_export.h"
 #include "laserslam/io/metrics.h"
+#include "laserslam/pipelines/run_recording.h"
 #include "laserslam/sensors/measurement.h"
 #include "laserslam/slam/rbpf.h"
 
@@ -20,6 +21,7 @@ struct LocalizeJobOptions {
   double initial_sigma_theta_rad = 0.05;
   std::string laser_sensor;  // empty: the first laser seen
   MapExportOptions map_export;
+  RunRecordingOptions run_mcap;
 
   template <typename Visitor>
   void visit(Visitor& v) {
@@ -28,6 +30,7 @@ struct LocalizeJobOptions {
     v("initial_sigma_theta_rad", initial_sigma_theta_rad);
     v("laser_sensor", laser_sensor);
     v("map_export", map_export);
+    v("run_mcap", run_mcap);
   }
   void validate() const;
 };

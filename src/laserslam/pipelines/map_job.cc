@@ -11,6 +11,7 @@ namespace laserslam {
 void MapJobOptions::validate() const {
   validate_nested(mapper, "mapper");
   validate_nested(map_export, "map_export");
+  validate_nested(run_mcap, "run_mcap");
 }
 
 MapJobResult run_map_job(MeasurementSource& source, const MapJobOptions& options,

@@ -5,6 +5,7 @@
 #include "laserslam/common/progress.h"
 #include "laserslam/grid/map_export.h"
 #include "laserslam/io/metrics.h"
+#include "laserslam/pipelines/run_recording.h"
 #include "laserslam/sensors/measurement.h"
 #include "laserslam/slam/known_pose_mapper.h"
 
@@ -13,11 +14,13 @@ namespace laserslam {
 struct MapJobOptions {
   KnownPoseMapperOptions mapper;
   MapExportOptions map_export;
+  RunRecordingOptions run_mcap;
 
   template <typename Visitor>
   void visit(Visitor& v) {
     v("mapper", mapper);
     v("map_export", map_export);
+    v("run_mcap", run_mcap);
   }
   void validate() const;
 };

@@ -23,6 +23,7 @@ void SlamJobOptions::validate() const {
   validate_nested(slam, "slam");
   validate_nested(refinement, "refinement");
   validate_nested(map_export, "map_export");
+  validate_nested(run_mcap, "run_mcap");
 }
 
 SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& options,

@@ -7,6 +7,7 @@
 #include "laserslam/common/progress.h"
 #include "laserslam/grid/map_export.h"
 #include "laserslam/io/metrics.h"
+#include "laserslam/pipelines/run_recording.h"
 #include "laserslam/pipelines/scan_stream.h"
 #include "laserslam/pipelines/slam_refinement.h"
 #include "laserslam/pipelines/slam_state.h"
@@ -19,6 +20,7 @@ struct SlamJobOptions {
   RbpfOptions slam;
   RefinementOptions refinement;
   MapExportOptions map_export;
+  RunRecordingOptions run_mcap;
   // The laser the map is built from (FLASER, RLASER, a ROS topic); empty: the first one seen.
   std::string laser_sensor;
 
@@ -27,6 +29,7 @@ struct SlamJobOptions {
     v("slam", slam);
     v("refinement", refinement);
     v("map_export", map_export);
+    v("run_mcap", run_mcap);
     v("laser_sensor", laser_sensor);
   }
   void validate() const;
