@@ -64,9 +64,10 @@ TEST(McapChunkDecompression, DeclaredSizeBeyondTheDataIsRefusedBeforeAllocating)
   EXPECT_LT(out.capacity(), std::size_t{16} << 20U);  // not the gigabyte the header claims
   EXPECT_EQ(decompress_chunk(ChunkContainer::kMcap, "", plain, kGiB, out),
             "uncompressed chunk holds 1000 bytes, its header declares 1073741824");
-  EXPECT_EQ(decompress_chunk(ChunkContainer::kMcap, "lz4", testing::compress_chunk("lz4", plain),
-                             kGiB, out),
-            "lz4 data of 19 bytes cannot hold the 1073741824 bytes its chunk declares");
+  const std::string lz4 = testing::compress_chunk("lz4", plain);
+  EXPECT_EQ(decompress_chunk(ChunkContainer::kMcap, "lz4", lz4, kGiB, out),
+            "lz4 data of " + std::to_string(lz4.size()) +
+                " bytes cannot hold the 1073741824 bytes its chunk declares");
   EXPECT_EQ(decompress_chunk(ChunkContainer::kMcap, "bz2", plain, 1000, out),
             "unknown compression 'bz2' (expected \"\" (none), lz4 or zstd)");
 }
@@ -77,7 +78,11 @@ TEST(McapChunkDecompression, ZstdReadsExactlyAndRefusesMoreOrLess) {
   std::vector<char> out;
   ASSERT_EQ(decompress_chunk(ChunkContainer::kMcap, "zstd", packed, plain.size(), out), "");
   EXPECT_EQ(std::string(out.begin(), out.end()), plain);
+  // One byte more than declared fills the buffer exactly; the stream ends there.
   EXPECT_EQ(decompress_chunk(ChunkContainer::kMcap, "zstd", packed, plain.size() - 1, out),
+            "zstd data decompresses to 3000000 bytes, the chunk declares 2999999");
+  // More than that stops at the buffer's end.
+  EXPECT_EQ(decompress_chunk(ChunkContainer::kMcap, "zstd", packed, plain.size() - 2, out),
             "zstd data decompresses to more than the chunk's declared size");
   EXPECT_EQ(decompress_chunk(ChunkContainer::kMcap, "zstd", packed.substr(0, packed.size() - 3),
                              plain.size(), out),
