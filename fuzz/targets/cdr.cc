@@ -4,6 +4,7 @@
 // its measurement structs; or (the last choice) a definition carried in the input, as a bag
 // carries one: type name, --8<--, ros2msg text, --8<--, the message.
 #include "fuzz/support/fuzz_support.h"
+#include "laserslam/common/error.h"
 #include "laserslam/io/cdr_writer.h"
 #include "laserslam/io/mcap_storage.h"
 #include "laserslam/io/ros2_definitions.h"
@@ -161,9 +162,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       fuzz::to_measurement_structs(choice, message);
     }
   } catch (const CdrError& error) {
-    fuzz::check_error_message(error);
+    // As Ros2BagReader reports them: an InputError naming the bag and topic, whose message
+    // quotes the definition's own names (a type name may hold any byte: escaped there).
+    fuzz::check_error_message(InputError("input.mcap", 0, "topic /fuzz", error.what()));
   } catch (const SchemaError& error) {
-    fuzz::check_error_message(error);
+    fuzz::check_error_message(InputError("input.mcap", 0, "topic /fuzz", error.what()));
   }
   return 0;
 }

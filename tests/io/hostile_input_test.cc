@@ -13,6 +13,7 @@
 #include "laserslam/io/image_file.h"
 #include "laserslam/io/map_yaml.h"
 #include "laserslam/io/options_yaml.h"
+#include "laserslam/io/rosbag2_metadata.h"
 #include "support/bag_writer.h"
 #include "support/input_error.h"
 #include "support/test_support.h"
@@ -171,6 +172,26 @@ TEST(OptionsYaml, KeyThatIsNotAWordIsAnError) {
   FlatOptions options;
   EXPECT_EQ(input_error_of([&] { load_options_file(dir / "o.yaml", options); }),
             (dir / "o.yaml").string() + ":1: (root): an option name must be a word");
+}
+
+// libFuzzer's finding (fuzz/regressions/rosbag2_metadata): yaml-cpp's operator[] on a scalar or
+// a list throws YAML::BadSubscript, which escaped as no InputError.
+TEST(Rosbag2Metadata, ScalarsWhereMapsBelongAreNoCrash) {
+  const std::string head = "rosbag2_bagfile_information:\n  relative_file_paths: [a.mcap]\n";
+  // An optional time that is not a map is not there.
+  EXPECT_EQ(parse_rosbag2_metadata("m.yaml", head + "  starting_time: 5\n  duration: [1]\n")
+                .starting_time_ns,
+            0U);
+  EXPECT_EQ(input_error_of([&] {
+              parse_rosbag2_metadata("m.yaml", head + "  topics_with_message_count: [5]\n");
+            }),
+            "m.yaml:3: topic_metadata: missing");
+  EXPECT_EQ(input_error_of([&] {
+              parse_rosbag2_metadata("m.yaml", head +
+                                                   "  topics_with_message_count:\n"
+                                                   "    - topic_metadata: {type: a/msg/B}\n");
+            }),
+            "m.yaml: topic_metadata.name: missing");
 }
 
 }  // namespace

@@ -46,12 +46,18 @@ void McapFile::read_summary() {
     return;
   }
   const std::size_t footer_offset = file_.size() - kMagic.size() - kFooterRecordBytes;
-  const RecordSpan span = record_at(file_.substr(0, file_.size() - kMagic.size()), footer_offset);
-  if (span.opcode != static_cast<std::uint8_t>(Opcode::kFooter) ||
-      span.content.size() != kFooterContentBytes) {
-    fail(footer_offset, "Footer", "no Footer record before the closing magic bytes");
+  Footer footer;
+  try {
+    // Another record there may declare any length (libFuzzer's finding): record_at checks it.
+    const RecordSpan span = record_at(file_.substr(0, file_.size() - kMagic.size()), footer_offset);
+    if (span.opcode != static_cast<std::uint8_t>(Opcode::kFooter) ||
+        span.content.size() != kFooterContentBytes) {
+      fail(footer_offset, "Footer", "no Footer record before the closing magic bytes");
+    }
+    footer = std::get<Footer>(parse_record(span.opcode, span.content));
+  } catch (const RecordError& error) {
+    fail(footer_offset, "Footer", error.what());
   }
-  const auto footer = std::get<Footer>(parse_record(span.opcode, span.content));
   if (footer.summary_start == 0) return;
   const std::uint64_t end =
       footer.summary_offset_start != 0 ? footer.summary_offset_start : footer_offset;

@@ -7,8 +7,15 @@
 namespace laserslam {
 namespace {
 
+// node[key] where node is a map; otherwise (absent, a scalar or a list, where yaml-cpp's operator[]
+// throws: libFuzzer's finding) no node.
+YAML::Node child(const YAML::Node& node, const char* key) {
+  return node.IsDefined() && node.IsMap() ? node[key] : YAML::Node(YAML::NodeType::Undefined);
+}
+
 template <typename T>
 T scalar(const YAML::Node& node, const std::string& name, const std::string& field) {
+  if (!node.IsDefined()) throw InputError(name, 0, field, "missing");
   try {
     return node.as<T>();
   } catch (const YAML::Exception&) {
@@ -25,24 +32,23 @@ Rosbag2Metadata parse_rosbag2_metadata(const std::string& name, std::string_view
   } catch (const YAML::Exception& error) {
     throw InputError(name, error.mark.line + 1, "", "not YAML: " + error.msg);
   }
-  const YAML::Node info = root.IsMap() ? root["rosbag2_bagfile_information"] : YAML::Node();
+  const YAML::Node info = child(root, "rosbag2_bagfile_information");
   if (!info || !info.IsMap()) {
     throw InputError(name, 0, "rosbag2_bagfile_information",
                      "missing (not a rosbag2 metadata.yaml)");
   }
   Rosbag2Metadata metadata;
-  auto field = [&](const char* key) { return info[key]; };
+  auto field = [&](const char* key) { return child(info, key); };
   if (field("version")) metadata.version = scalar<int>(field("version"), name, "version");
   if (field("storage_identifier"))
     metadata.storage_identifier =
         scalar<std::string>(field("storage_identifier"), name, "storage_identifier");
-  if (field("starting_time") && field("starting_time")["nanoseconds_since_epoch"]) {
-    metadata.starting_time_ns = scalar<std::uint64_t>(
-        field("starting_time")["nanoseconds_since_epoch"], name, "starting_time");
+  if (const YAML::Node start = child(field("starting_time"), "nanoseconds_since_epoch")) {
+    metadata.starting_time_ns = scalar<std::uint64_t>(start, name, "starting_time");
   }
-  if (field("duration") && field("duration")["nanoseconds"])
-    metadata.duration_ns =
-        scalar<std::uint64_t>(field("duration")["nanoseconds"], name, "duration");
+  if (const YAML::Node duration = child(field("duration"), "nanoseconds")) {
+    metadata.duration_ns = scalar<std::uint64_t>(duration, name, "duration");
+  }
   if (field("message_count"))
     metadata.message_count = scalar<std::uint64_t>(field("message_count"), name, "message_count");
   if (field("compression_format"))
@@ -60,7 +66,7 @@ Rosbag2Metadata parse_rosbag2_metadata(const std::string& name, std::string_view
   const YAML::Node topics = field("topics_with_message_count");
   if (topics && topics.IsSequence()) {
     for (const auto& entry : topics) {
-      const YAML::Node topic = entry["topic_metadata"];
+      const YAML::Node topic = child(entry, "topic_metadata");
       if (!topic || !topic.IsMap())
         throw InputError(name, entry.Mark().line + 1, "topic_metadata", "missing");
       Rosbag2Metadata::Topic t;

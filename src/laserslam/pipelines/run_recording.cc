@@ -163,6 +163,7 @@ std::size_t write_run_mcap(const std::filesystem::path& path,
   if (!options.enabled) return 0;
   RunRecorder recorder(path, outline, options);
   std::vector<std::optional<Measurement>> heads;
+  heads.reserve(logs.size());
   for (MeasurementSource* log : logs) heads.push_back(log->next());
   while (true) {
     std::size_t next = heads.size();
