@@ -10,11 +10,18 @@ laserslam_module(grid DEPS laserslam_io laserslam_sensors)
 laserslam_module(matching DEPS laserslam_grid TBB::tbb)
 laserslam_module(landmarks DEPS laserslam_sensors)
 laserslam_module(perception DEPS laserslam_grid)
+# The run report: plain data in, one self-contained HTML page out (front end in report/web/).
+laserslam_module(report DEPS laserslam_grid laserslam_io OpenSSL::Crypto)
+include(${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake)
+laserslam_embed_files(laserslam_report HEADER laserslam/report/report_assets.h
+                      ENTRIES kReportScript report/web/report.js kReportStyle report/web/report.css)
 laserslam_module(slam DEPS laserslam_matching laserslam_landmarks TBB::tbb)
 laserslam_module(navigation DEPS laserslam_grid)
 laserslam_module(pipelines DEPS laserslam_slam laserslam_perception laserslam_navigation
-                 laserslam_sim laserslam_eval laserslam_io)
+                 laserslam_sim laserslam_eval laserslam_io laserslam_report)
+# HTTP for `view` and `--serve` (cpp-httplib from Debian): serves reports and live runs.
+laserslam_module(web DEPS laserslam_report laserslam_common PkgConfig::HTTPLIB Threads::Threads)
 
 # Everything, for the CLI, tests and benchmarks.
 add_library(laserslam INTERFACE)
-target_link_libraries(laserslam INTERFACE laserslam_pipelines)
+target_link_libraries(laserslam INTERFACE laserslam_pipelines laserslam_web)

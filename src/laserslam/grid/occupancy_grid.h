@@ -74,6 +74,18 @@ class OccupancyGrid {
   std::optional<std::pair<Cell, Cell>> allocated_bounds() const;
   std::optional<std::pair<Cell, Cell>> known_bounds() const;
   std::size_t allocated_tile_count() const;
+  // Calls visit(tile_x, tile_y, const Tile*) for every allocated tile. While this grid lives, a
+  // tile's address stands for its contents: a write through another grid sharing it copies it
+  // first (the live view sends only the tiles whose address changed).
+  template <typename Visit>
+  void for_each_tile(Visit&& visit) const {
+    for (int ty = 0; ty < tiles_high_; ++ty) {
+      for (int tx = 0; tx < tiles_wide_; ++tx) {
+        const std::shared_ptr<Tile>& tile = tiles_[tile_slot(tile_origin_.x + tx, tile_origin_.y + ty)];
+        if (tile) visit(tile_origin_.x + tx, tile_origin_.y + ty, static_cast<const Tile*>(tile.get()));
+      }
+    }
+  }
   // Tiles shared with another grid count once per grid; bytes of cell storage owned uniquely.
   std::size_t unique_tile_bytes() const;
   // Bytes of cell storage, each tile's divided by the number of grids sharing it: summed over

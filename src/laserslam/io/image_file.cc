@@ -35,9 +35,9 @@ int read_pgm_header_number(std::istream& in, const std::string& path, const char
   return value;
 }
 
-// libpng's simplified API encodes into memory; the bytes are then written atomically.
-void write_png_rows(const std::filesystem::path& path, int width, int height, png_uint_32 format,
-                    const std::uint8_t* pixels) {
+// libpng's simplified API encodes into memory; `what` names the image in the error.
+std::string encode_png_rows(const std::string& what, int width, int height, png_uint_32 format,
+                            const std::uint8_t* pixels) {
   png_image image;
   std::memset(&image, 0, sizeof(image));
   image.version = PNG_IMAGE_VERSION;
@@ -46,14 +46,20 @@ void write_png_rows(const std::filesystem::path& path, int width, int height, pn
   image.format = format;
   png_alloc_size_t size = 0;
   if (png_image_write_to_memory(&image, nullptr, &size, 0, pixels, 0, nullptr) == 0) {
-    throw OutputError(path.string(), std::string("PNG encoding failed: ") + image.message);
+    throw OutputError(what, std::string("PNG encoding failed: ") + image.message);
   }
   std::string buffer(size, '\0');
   if (png_image_write_to_memory(&image, buffer.data(), &size, 0, pixels, 0, nullptr) == 0) {
-    throw OutputError(path.string(), std::string("PNG encoding failed: ") + image.message);
+    throw OutputError(what, std::string("PNG encoding failed: ") + image.message);
   }
   buffer.resize(size);
-  write_file_atomically(path, buffer);
+  return buffer;
+}
+
+// The bytes are encoded in memory, then written atomically.
+void write_png_rows(const std::filesystem::path& path, int width, int height, png_uint_32 format,
+                    const std::uint8_t* pixels) {
+  write_file_atomically(path, encode_png_rows(path.string(), width, height, format, pixels));
 }
 
 struct DecodedPng {
@@ -129,6 +135,11 @@ void write_png(const std::filesystem::path& path, const GrayImage& image) {
 
 void write_png(const std::filesystem::path& path, const RgbImage& image) {
   write_png_rows(path, image.width, image.height, PNG_FORMAT_RGB, image.pixels.data());
+}
+
+std::string encode_png(const RgbImage& image) {
+  return encode_png_rows("PNG in memory", image.width, image.height, PNG_FORMAT_RGB,
+                         image.pixels.data());
 }
 
 RgbImage read_png_rgb(const std::filesystem::path& path) {

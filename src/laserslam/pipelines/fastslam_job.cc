@@ -9,6 +9,8 @@
 #include "laserslam/io/tum_file.h"
 #include "laserslam/pipelines/landmark_truth.h"
 #include "laserslam/pipelines/map_plot.h"
+#include "laserslam/pipelines/job_reports.h"
+#include "laserslam/report/report_html.h"
 
 namespace laserslam {
 
@@ -227,6 +229,7 @@ void write_fastslam_outputs(const std::filesystem::path& directory, const FastSl
   // The occupancy grid alone, map_server style (grid.pgm + grid.yaml), for other tools.
   write_map(directory, result.map, {{&result.estimate, {220, 30, 30}, 1}}, options.map_export,
             "grid");
+  write_report_html(directory, fastslam_run_report(result, options, landmark_truth));
   result.metrics.write(directory);
 }
 

@@ -8,6 +8,8 @@
 #include "laserslam/io/map_yaml.h"
 #include "laserslam/io/number_format.h"
 #include "laserslam/io/tum_file.h"
+#include "laserslam/pipelines/job_reports.h"
+#include "laserslam/report/report_html.h"
 
 namespace laserslam {
 namespace {
@@ -140,6 +142,7 @@ void write_headslam_outputs(const std::filesystem::path& directory, const HeadSl
     chart.min_y_max = 0.1;
     write_png(directory / "marker_errors.png", bar_chart(names, {errors}, chart));
   }
+  write_report_html(directory, headslam_run_report(result, options, markers));
   result.metrics.write(directory);
 }
 

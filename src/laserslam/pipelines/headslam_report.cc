@@ -1,5 +1,3 @@
-// The Markdown report of `laserslam experiment headslam` (declared in headslam_experiment.h):
-// the opening, the tables in plan order (headslam_report_parts.h), the paper's findings, a map
 // gallery, runs.csv and metrics.json.
 #include <algorithm>
 #include <filesystem>
@@ -10,8 +8,12 @@
 
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/image_file.h"
+#include "laserslam/pipelines/job_reports.h"
+#include "laserslam/report/report_html.h"
 #include "laserslam/pipelines/headslam_experiment.h"
 #include "laserslam/pipelines/headslam_report_parts.h"
+// The Markdown report of `laserslam experiment headslam` (declared in headslam_experiment.h):
+// the opening, the tables in plan order (headslam_report_parts.h), the paper's findings, a map
 
 namespace laserslam {
 namespace headslam_report {
@@ -148,6 +150,8 @@ Metrics write_report(const std::filesystem::path& directory,
                    options.quick ? std::size_t{1} : std::max<std::size_t>(options.seeds, 5));
   page.metrics.set("quick", options.quick);
   page.metrics.set("wall_time_s", wall_time_s);
+  write_report_html(directory,
+                    experiment_run_report("experiment headslam", page.metrics, {}, page.md.str()));
   page.metrics.write(directory);
   return page.metrics;
 }

@@ -16,6 +16,8 @@
 #include "laserslam/pipelines/lawn_truth.h"
 #include "laserslam/sim/scenarios.h"
 #include "laserslam/sim/simulation.h"
+#include "laserslam/pipelines/job_reports.h"
+#include "laserslam/report/report_html.h"
 
 namespace laserslam {
 namespace {
@@ -456,6 +458,9 @@ void write_lawn_experiment(const std::filesystem::path& directory,
                            const LawnExperimentResult& result) {
   for (const auto& [name, image] : result.images) write_png(directory / name, image);
   write_file_atomically(directory / "report.md", result.report_markdown);
+  write_report_html(directory, experiment_run_report("experiment lawn", result.metrics,
+                                                     {result.images.begin(), result.images.end()},
+                                                     result.report_markdown));
   result.metrics.write(directory);
 }
 

@@ -13,6 +13,8 @@
 #include "laserslam/io/tum_file.h"
 #include "laserslam/perception/lawn_map_output.h"
 #include "laserslam/pipelines/station_refinement.h"
+#include "laserslam/pipelines/job_reports.h"
+#include "laserslam/report/report_html.h"
 
 namespace laserslam {
 namespace {
@@ -357,6 +359,7 @@ void write_lawn_outputs(const std::filesystem::path& directory, const LawnJobRes
             render_lawn_map(result.layers, result.objects, stations).image);
   write_objects_json(directory / "objects.json", result.objects, options.layers.resolution_m);
   write_tum(directory / "stations.tum", result.trajectory);
+  write_report_html(directory, lawn_run_report(result, options));
   result.metrics.write(directory);
 }
 

@@ -7,6 +7,8 @@
 #include "laserslam/common/validate.h"
 #include "laserslam/io/tum_file.h"
 #include "laserslam/pipelines/scan_stream.h"
+#include "laserslam/pipelines/job_reports.h"
+#include "laserslam/report/report_html.h"
 
 namespace laserslam {
 
@@ -81,6 +83,7 @@ void write_localize_job_outputs(const std::filesystem::path& directory,
   write_tum(directory / "trajectory.tum", result.trajectory);
   write_map(directory, map, {{&result.trajectory, {220, 30, 30}, 1}}, options.map_export,
             "localization");
+  write_report_html(directory, localize_run_report(result, map, options));
   result.metrics.write(directory);
 }
 

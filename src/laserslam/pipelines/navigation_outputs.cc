@@ -6,6 +6,8 @@
 #include "laserslam/io/tum_file.h"
 #include "laserslam/pipelines/map_plot.h"
 #include "laserslam/pipelines/navigation_run.h"
+#include "laserslam/pipelines/navigation_report.h"
+#include "laserslam/report/report_html.h"
 
 namespace laserslam {
 namespace {
@@ -46,6 +48,7 @@ void write_navigation_outputs(const std::filesystem::path& directory,
                                       {"hits", l.hits}});
   }
   write_file_atomically(directory / "landmarks.json", landmarks.dump(1) + "\n");
+  write_report_html(directory, navigation_run_report(result, site));
 
   // The picture: the true site in light grey, the prior map darker, the laser map's obstacles
   // in black; true landmarks as green rings, mapped ones as dots (blue corners, orange poles);

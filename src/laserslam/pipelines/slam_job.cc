@@ -9,6 +9,8 @@
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/carmen_writer.h"
 #include "laserslam/io/tum_file.h"
+#include "laserslam/pipelines/job_reports.h"
+#include "laserslam/report/report_html.h"
 
 namespace laserslam {
 namespace {
@@ -191,6 +193,7 @@ void write_slam_job_outputs(const std::filesystem::path& directory, const SlamJo
     }
     writer.commit();
   }
+  write_report_html(directory, slam_run_report(result, options));
   result.metrics.write(directory);
 }
 

@@ -1,0 +1,67 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <chrono>
+#include <memory>
+#include <condition_variable>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+#include "laserslam/geometry/trajectory.h"
+#include "laserslam/grid/map_export.h"
+#include "laserslam/grid/occupancy_grid.h"
+
+namespace laserslam {
+
+// What a running job shows its live page (--serve): the map so far, the pose, the particles,
+// the planned path, the landmarks. The map is a copy of the estimator's grid, which costs a
+// table of tile pointers (tiles are shared copy-on-write), not the cells.
+struct LiveFrame {
+  double timestamp_s = 0.0;
+  std::optional<Pose2> pose;
+  std::vector<StampedPose2> poses;         // every pose since the previous frame
+  std::vector<Eigen::Vector3d> particles;  // x, y, weight
+  std::vector<Eigen::Vector2d> path;       // the plan being followed
+  std::vector<Eigen::Vector2d> landmarks;
+  std::shared_ptr<const OccupancyGrid> map;  // a copy: the estimator goes on with its own
+  MapExportOptions map_export;  // the thresholds the page classifies cells by
+  bool final = false;           // the job's result: the last frame
+};
+
+// The hand-over from the estimator's thread to the server's: the estimator offers a frame at
+// most every `min_period_s` and never waits for the server (a frame the server is still busy
+// with is simply superseded by the next), so a page watching cannot slow the estimator beyond
+// building the frame (measured in bench/serve_overhead_benchmark.cc).
+class LiveFeed {
+ public:
+  explicit LiveFeed(double min_period_s = 0.1);
+
+  // Estimator side (one thread). Every pose the page should draw; kept until a frame goes.
+  void record_pose(const StampedPose2& pose);
+  // Whether a frame is wanted now (cheap: a clock read).
+  bool due() const;
+  // Hands the frame (with the recorded poses) to the server unless it is busy right now.
+  void offer(LiveFrame frame);
+  // The job's last frame (waits for the server's lock: the run is over).
+  void finish(LiveFrame frame);
+
+  // Server side: the newest frame once one is there (poses of superseded frames merged in), or
+  // nullopt after `timeout`.
+  std::optional<LiveFrame> wait_frame(std::chrono::milliseconds timeout);
+  bool finished() const;
+
+ private:
+  void hand_over(LiveFrame frame);  // with mutex_ held
+
+  double min_period_s_;
+  std::chrono::steady_clock::time_point last_offer_;
+  std::vector<StampedPose2> recorded_;  // estimator's thread only
+
+  mutable std::mutex mutex_;
+  std::condition_variable ready_;
+  std::optional<LiveFrame> pending_;
+  bool finished_ = false;
+};
+
+}  // namespace laserslam
