@@ -11,9 +11,37 @@ target_compile_definitions(laserslam_test_support PRIVATE
 
 # One test executable per module, mirroring src/laserslam/<module>.
 foreach(module common geometry sensors io sim eval grid matching landmarks perception slam
-               navigation pipelines)
+               navigation report pipelines web)
   laserslam_tests(${module} DEPS laserslam)
 endforeach()
 # End-to-end tests of the CLI (bad input table, outputs read back).
 laserslam_tests(apps DEPS laserslam)
 add_dependencies(apps_tests laserslam_cli)
+
+# Browser tests (tests/browser/*.mjs): Debian's chromium driven by playwright-core (npm ci by
+# scripts/install-browser-deps). They exit 77 (skipped) with a message when chromium, node or
+# playwright-core is missing; the sanitizer build skips them (its binaries are slow, and the page
+# and the HTTP path are the Release suite's to test).
+find_program(LASERSLAM_NODE node)
+set(browser_tests report_page live_headslam live_navigate)
+foreach(name ${browser_tests})
+  set(script "${CMAKE_CURRENT_SOURCE_DIR}/browser/report_page_test.mjs")
+  set(extra --datasets "${LASERSLAM_DATASETS_DIR}")
+  if(name MATCHES "^live_(.*)$")
+    set(script "${CMAKE_CURRENT_SOURCE_DIR}/browser/live_page_test.mjs")
+    set(extra --command "${CMAKE_MATCH_1}")
+  endif()
+  if(LASERSLAM_SANITIZE OR NOT LASERSLAM_NODE)
+    set(reason "node not found")
+    if(LASERSLAM_SANITIZE)
+      set(reason "browser tests run in the Release suite only")
+    endif()
+    add_test(NAME browser_${name} COMMAND sh -c "echo 'SKIP: ${reason}'; exit 77")
+  else()
+    add_test(NAME browser_${name}
+             COMMAND "${LASERSLAM_NODE}" "${script}" --cli "$<TARGET_FILE:laserslam_cli>" ${extra}
+                     --work "${CMAKE_CURRENT_BINARY_DIR}/browser/${name}")
+  endif()
+  set_tests_properties(browser_${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS browser
+                                                  TIMEOUT 600 RESOURCE_LOCK browser)
+endforeach()

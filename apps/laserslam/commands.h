@@ -18,6 +18,8 @@ void add_localize_command(CLI::App& app);
 void add_fastslam_command(CLI::App& app);
 void add_landmarks_command(CLI::App& app);
 void add_navigate_command(CLI::App& app);
+void add_report_command(CLI::App& app);
+void add_view_command(CLI::App& app);
 // `lawn` and `experiment lawn` (commands/lawn.cc).
 void add_lawn_commands(CLI::App& app);
 

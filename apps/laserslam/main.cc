@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
   add_landmarks_command(app);
   add_navigate_command(app);
   add_lawn_commands(app);
+  add_report_command(app);
+  add_view_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

@@ -8,6 +8,8 @@
 #include "laserslam/eval/eval_job.h"
 #include "laserslam/geometry/angle.h"
 #include "laserslam/io/atomic_file.h"
+#include "laserslam/pipelines/job_reports.h"
+#include "laserslam/report/report_html.h"
 
 namespace laserslam::cli {
 namespace {
@@ -100,6 +102,7 @@ void add_eval_command(CLI::App& app) {
     const OutputDirectory output_directory(arguments->out);
     const EvalJobResult result = run_eval_job(inputs, options);
     write_eval_outputs(arguments->out, result);
+    write_report_html(arguments->out, eval_run_report(result));
     if (!arguments->quiet) print_report(result);
   });
 }

@@ -3,11 +3,13 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "serve.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/log_source.h"
 #include "laserslam/io/marker_file.h"
 #include "laserslam/pipelines/headslam_outputs.h"
 #include "laserslam/pipelines/headslam_presets.h"
+#include "laserslam/pipelines/live_frames.h"
 
 namespace laserslam::cli {
 namespace {
@@ -22,6 +24,7 @@ struct HeadSlamArguments {
   std::size_t threads = 0;
   bool quiet = false;
   ConfigArguments config;
+  ServeArguments serve;
 };
 
 }  // namespace
@@ -51,6 +54,7 @@ void add_headslam_command(CLI::App& app) {
       "--threads", arguments->threads, "Worker threads, 0 = all cores (never changes the result)");
   command->add_flag("--quiet", arguments->quiet, "No progress output");
   arguments->config.add_to(*command);
+  arguments->serve.add_to(*command);
   command->callback([arguments, particles, threads] {
     HeadSlamOptions options = arguments->config.load(headslam_preset(arguments->preset));
     if (particles->count() > 0) options.slam.particles = arguments->particles;
@@ -61,8 +65,10 @@ void add_headslam_command(CLI::App& app) {
     std::vector<ReferenceMarker> markers;
     if (!arguments->markers.empty()) markers = read_markers(arguments->markers);
     const OutputDirectory output_directory(arguments->out);
+    LiveSession live(arguments->serve, "laserslam headslam: " + arguments->log);
     ProgressReporter progress("headslam", "scans", !arguments->quiet);
-    HeadSlamResult result = run_headslam({laser.get(), imu.get()}, options, progress.callback());
+    HeadSlamResult result =
+        run_headslam({laser.get(), imu.get()}, options, progress.callback(), live.feed());
     progress.finish();
     std::optional<MarkerErrorReport> report;
     if (!arguments->markers.empty()) {
@@ -70,6 +76,7 @@ void add_headslam_command(CLI::App& app) {
     }
     result.metrics.set("peak_rss_mib", static_cast<double>(peak_rss_kib()) / 1024.0);
     write_headslam_outputs(arguments->out, result, options, report);
+    live.finish(final_frame(result.trajectory, result.grid, options.map_export));
     if (!arguments->quiet) {
       std::printf("%zu scans, %zu updates, %zu steps, %.1f s", result.statistics.scans,
                   result.statistics.updates, result.steps.size(),

@@ -7,7 +7,9 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "serve.h"
 #include "laserslam/io/atomic_file.h"
+#include "laserslam/pipelines/live_frames.h"
 #include "laserslam/pipelines/navigation_run.h"
 #include "laserslam/sim/scenarios.h"
 #include "laserslam/sim/worlds.h"
@@ -23,6 +25,7 @@ struct NavigateArguments {
   std::uint64_t seed = 1;
   bool quiet = false;
   ConfigArguments config;
+  ServeArguments serve;
 };
 
 std::string format_point(const Eigen::Vector2d& p) {
@@ -56,6 +59,7 @@ void add_navigate_command(CLI::App& app) {
   command->add_option("--seed", arguments->seed, "Seed of the task and every noise source");
   command->add_flag("--quiet", arguments->quiet, "No progress output");
   arguments->config.add_to(*command);
+  arguments->serve.add_to(*command);
   command->callback([arguments] {
     ScenarioOptions scenario = scenario_defaults(arguments->scenario);
     if (scenario.platform != Platform::kRobot) {
@@ -95,11 +99,13 @@ void add_navigate_command(CLI::App& app) {
       throw CommandFailed(kTaskFailed, std::string(describe(check.status)) + ":" + where);
     }
     const OutputDirectory output_directory(arguments->out);
+    LiveSession live(arguments->serve, "laserslam navigate: " + arguments->scenario);
     ProgressReporter progress("navigating", "cycles", !arguments->quiet);
     const NavigationRunResult result =
-        run_navigation(scenario, site, task, options, progress.callback());
+        run_navigation(scenario, site, task, options, progress.callback(), live.feed());
     progress.finish();
     write_navigation_outputs(arguments->out, result, site);
+    live.finish(final_frame(result.estimate, result.laser_map, MapExportOptions{}));
     if (!arguments->quiet) {
       std::printf("%s -> %s: %s; written to %s\n", format_point(task.start.translation()).c_str(),
                   format_point(task.goal).c_str(), result.summary().c_str(),

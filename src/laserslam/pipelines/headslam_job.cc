@@ -10,6 +10,7 @@
 #include "laserslam/geometry/angle.h"
 #include "laserslam/geometry/attitude.h"
 #include "laserslam/io/carmen_reader.h"
+#include "laserslam/pipelines/live_frames.h"
 
 namespace laserslam {
 namespace {
@@ -212,6 +213,7 @@ void HeadSlam::process(PendingScan& pending) {
     result_.projection.kept += scan.size();
     filter_->add_scan(scan, odometry);
   }
+  if (live_ != nullptr) publish_rbpf(*live_, *filter_, t, options_.map_export);
   result_.odometry.push_back({t, *start_pose_ * Pose2::between(*first_odometry_, odometry)});
   if (pending.truth) result_.truth.push_back({t, pending.truth->pose});
   ++scans_done_;
@@ -278,9 +280,11 @@ HeadSlamResult HeadSlam::finish(const std::string& source_name) {
 }
 
 HeadSlamResult run_headslam(const std::vector<MeasurementSource*>& sources,
-                            const HeadSlamOptions& options, const ProgressCallback& progress) {
+                            const HeadSlamOptions& options, const ProgressCallback& progress,
+                            LiveFeed* live) {
   const auto start = std::chrono::steady_clock::now();
   HeadSlam slam(options);
+  slam.set_live_feed(live);
   struct Head {
     std::optional<Measurement> measurement;
     SourcePosition where;

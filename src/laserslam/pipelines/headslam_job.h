@@ -17,6 +17,7 @@
 #include "laserslam/io/metrics.h"
 #include "laserslam/perception/attitude_projection.h"
 #include "laserslam/perception/step_odometry.h"
+#include "laserslam/report/live_feed.h"
 #include "laserslam/sensors/imu_track.h"
 #include "laserslam/sensors/measurement.h"
 #include "laserslam/slam/rbpf.h"
@@ -138,6 +139,8 @@ class HeadSlam {
   HeadSlamResult finish(const std::string& source_name);
 
   std::size_t scans_done() const { return scans_done_; }
+  // A live page's feed (--serve), or nullptr; it gets the filter's state after every scan.
+  void set_live_feed(LiveFeed* feed) { live_ = feed; }
 
  private:
   struct PendingScan {
@@ -170,12 +173,15 @@ class HeadSlam {
   std::size_t other_laser_scans_ = 0;
   std::size_t beams_in_ = 0;
   HeadSlamResult result_;
+  LiveFeed* live_ = nullptr;
 };
 
 // Runs HeadSlam over the given sources (laser log and IMU log, or one stream holding both, such
 // as the simulator), merged by time stamp. Progress counts scans.
+// Progress counts scans. `live`: a live page's feed (--serve), or nullptr.
 HeadSlamResult run_headslam(const std::vector<MeasurementSource*>& sources,
-                            const HeadSlamOptions& options, const ProgressCallback& progress = {});
+                            const HeadSlamOptions& options, const ProgressCallback& progress = {},
+                            LiveFeed* live = nullptr);
 
 // Errors at the markers (their times must lie inside the run); adds max/mean/final/cumulative
 // marker error keys to result.metrics.

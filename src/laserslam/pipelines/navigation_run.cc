@@ -10,6 +10,7 @@
 #include "laserslam/pipelines/landmark_truth.h"
 #include "laserslam/sim/robot_simulation.h"
 #include "laserslam/sim/scenarios.h"
+#include "laserslam/pipelines/live_frames.h"
 
 namespace laserslam {
 
@@ -145,7 +146,7 @@ std::string NavigationRunResult::summary() const {
 
 NavigationRunResult run_navigation(const ScenarioOptions& scenario, const NavigationSite& site,
                                    const NavigationTask& task, const NavigationRunOptions& options,
-                                   const ProgressCallback& progress) {
+                                   const ProgressCallback& progress, LiveFeed* live) {
   options.validate();
   const auto wall_start = std::chrono::steady_clock::now();
   NavigationRunResult result;
@@ -226,6 +227,9 @@ NavigationRunResult run_navigation(const ScenarioOptions& scenario, const Naviga
       last_grid_update = platform.time_s();
     }
     record(step);
+    if (live != nullptr) {
+      publish_fastslam(*live, slam, estimate, step.timestamp_s, navigator.path(), mapper.grid());
+    }
     if (progress && cycles % 50 == 0) {
       progress({cycles, 0,
                 std::min(1.0, (platform.time_s() - scenario.start_time_s) / options.max_time_s)});

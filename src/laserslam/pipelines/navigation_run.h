@@ -14,6 +14,7 @@
 #include "laserslam/io/metrics.h"
 #include "laserslam/landmarks/landmark_extractor.h"
 #include "laserslam/navigation/navigator.h"
+#include "laserslam/report/live_feed.h"
 #include "laserslam/sensors/measurement.h"
 #include "laserslam/sim/scenario_options.h"
 #include "laserslam/sim/world_raster.h"
@@ -138,9 +139,11 @@ struct NavigationRunResult {
 // steering (VFH+), then the platform moves for one cycle under its speed and turn limits.
 // Returns whatever happened (reached, stuck, no path, time out, collisions); only bad options
 // or a task starting inside an object throw.
+// `live`: a live page's feed (--serve), or nullptr.
 NavigationRunResult run_navigation(const ScenarioOptions& scenario, const NavigationSite& site,
                                    const NavigationTask& task, const NavigationRunOptions& options,
-                                   const ProgressCallback& progress = {});
+                                   const ProgressCallback& progress = {},
+                                   LiveFeed* live = nullptr);
 
 // navigation.png (site, laser map, landmarks, planned, shortest and driven paths), laser.log
 // (CARMEN: scans, odometry, truth), trajectory.tum, truth.tum, plans.json, landmarks.json,

@@ -1,0 +1,56 @@
+#include "laserslam/pipelines/live_frames.h"
+
+#include <cmath>
+
+namespace laserslam {
+
+void publish_rbpf(LiveFeed& feed, const Rbpf& filter, double timestamp_s,
+                  const MapExportOptions& map_export) {
+  const Particle& best = filter.best();
+  feed.record_pose({timestamp_s, best.pose});
+  if (!feed.due()) return;
+  LiveFrame frame;
+  frame.timestamp_s = timestamp_s;
+  frame.pose = best.pose;
+  for (const Particle& particle : filter.particles()) {
+    frame.particles.emplace_back(particle.pose.x(), particle.pose.y(),
+                                 std::exp(particle.log_weight));
+  }
+  frame.map = std::make_shared<const OccupancyGrid>(best.grid);
+  frame.map_export = map_export;
+  feed.offer(std::move(frame));
+}
+
+void publish_fastslam(LiveFeed& feed, const FastSlam& filter, const Pose2& estimate,
+                      double timestamp_s, const std::vector<Eigen::Vector2d>& plan,
+                      const OccupancyGrid& map) {
+  feed.record_pose({timestamp_s, estimate});
+  if (!feed.due()) return;
+  LiveFrame frame;
+  frame.timestamp_s = timestamp_s;
+  frame.pose = estimate;
+  for (const FastSlamParticle& particle : filter.particles()) {
+    frame.particles.emplace_back(particle.pose.x(), particle.pose.y(),
+                                 std::exp(particle.log_weight));
+  }
+  for (const LandmarkEstimate& landmark : filter.best_landmarks()) {
+    frame.landmarks.push_back(landmark.mean);
+  }
+  frame.path = plan;
+  frame.map = std::make_shared<const OccupancyGrid>(map);
+  feed.offer(std::move(frame));
+}
+
+LiveFrame final_frame(const Trajectory& trajectory, const OccupancyGrid& map,
+                      const MapExportOptions& map_export) {
+  LiveFrame frame;
+  if (!trajectory.empty()) {
+    frame.timestamp_s = trajectory.back().timestamp_s;
+    frame.pose = trajectory.back().pose;
+  }
+  frame.map = std::make_shared<const OccupancyGrid>(map);
+  frame.map_export = map_export;
+  return frame;
+}
+
+}  // namespace laserslam

@@ -1,0 +1,66 @@
+// A live `--serve` run watched by chromium: the page's pose is updated at least 5 times a second
+// while the job runs, and the map the page ends with is map.pgm, cell for cell.
+// Usage: node live_page_test.mjs --cli build/bin/laserslam --work DIR [--command headslam]
+import { mkdirSync } from 'node:fs';
+import { spawn } from 'node:child_process';
+import { join, resolve } from 'node:path';
+import { argument, check, fail, launch, openPage, readMapYaml, readPgm, run } from './browser.mjs';
+
+const cli = argument('cli');
+const work = resolve(argument('work', 'browser-live-work'));
+const command = argument('command', 'headslam');
+const browser = await launch();
+mkdirSync(work, { recursive: true });
+
+const sim = join(work, 'sim');
+const out = join(work, command);
+let args;
+if (command === 'navigate') {
+  args = ['navigate', '--scenario', 'wheelchair-outdoor', '--seed', '3', '--out', out];
+} else {
+  await run(cli, ['sim', '--scenario', 'corridor-open', '--out', sim, '--seed', '1']);
+  args = command === 'slam'
+    ? ['slam', '--log', join(sim, 'laser.log'), '--out', out]
+    : ['headslam', '--log', join(sim, 'laser.log'), '--imu', join(sim, 'imu.log'), '--out', out];
+}
+const job = spawn(cli, [...args, '--quiet', '--serve', '0', '--serve-wait'], { stdio: ['ignore', 'pipe', 'pipe'] });
+let stderr = '';
+const url = await new Promise((resolveUrl, reject) => {
+  job.stderr.on('data', (chunk) => {
+    stderr += chunk;
+    const match = /live page on (http:\/\/[^\s]+)/.exec(stderr);
+    if (match) resolveUrl(match[1]);
+  });
+  job.on('close', (code) => reject(new Error(command + ' exited ' + code + ' before serving: ' + stderr)));
+});
+const exited = new Promise((resolveExit) => job.on('close', resolveExit));
+const { page, errors } = await openPage(browser, { width: 1200, height: 900 });
+await page.goto(url);
+await page.waitForFunction(() => window.laserslamReport.live && window.laserslamReport.live.done, null, { timeout: 300000 });
+const code = await exited;
+check(code === 0, command + ' --serve exited ' + code);
+check(errors.length === 0, 'live page without console errors ' + JSON.stringify(errors));
+
+// Pose updates per second over the run, from the page's own clock.
+const times = await page.evaluate(() => window.laserslamReport.live.poseTimes);
+const seconds = (times[times.length - 1] - times[0]) / 1000;
+const rate = (times.length - 1) / Math.max(seconds, 1e-9);
+console.log(`pose updates: ${times.length} in ${seconds.toFixed(2)} s = ${rate.toFixed(1)} per second`);
+check(times.length > 10 && rate >= 5, 'the page updates the pose at least 5 times per second');
+
+const pgm = readPgm(join(out, 'map.pgm'));
+const yaml = readMapYaml(join(out, 'map.yaml'));
+const x0 = Math.round(yaml.originX / yaml.resolution);
+const y0 = Math.round(yaml.originY / yaml.resolution);
+const cells = await page.evaluate(([x, y, w, h]) => window.laserslamReport.live.exportCells(x, y, w, h), [x0, y0, pgm.width, pgm.height]);
+let differ = 0;
+let occupied = 0;
+for (let i = 0; i < cells.length; i += 1) {
+  const expected = pgm.pixels[i] === 0 ? 2 : pgm.pixels[i] === 254 ? 1 : 0;
+  const shown = cells[i] === 3 ? 0 : cells[i];
+  if (expected === 2) occupied += 1;
+  if (shown !== expected) differ += 1;
+}
+check(occupied > 100 && differ === 0, `the page's final map equals map.pgm (${pgm.width}×${pgm.height}, ${occupied} occupied, ${differ} cells differ)`);
+if (differ && process.exitCode === undefined) fail('maps differ');
+await browser.close();
