@@ -1,7 +1,7 @@
 // A live `--serve` run watched by chromium: the page's pose is updated at least 5 times a second
 // while the job runs, and the map the page ends with is map.pgm, cell for cell.
 // Usage: node live_page_test.mjs --cli build/bin/laserslam --work DIR [--command headslam]
-import { mkdirSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync } from 'node:fs';
 import { spawn } from 'node:child_process';
 import { join, resolve } from 'node:path';
 import { argument, check, fail, launch, openPage, readMapYaml, readPgm, run } from './browser.mjs';
@@ -23,6 +23,11 @@ if (command === 'navigate') {
     ? ['slam', '--log', join(sim, 'laser.log'), '--out', out]
     : ['headslam', '--log', join(sim, 'laser.log'), '--imu', join(sim, 'imu.log'), '--out', out];
 }
+// The page can update the pose only as often as the estimator moves it: an RBPF moves at its
+// updates (every 0.5 m or so), each costing the particles' scan matching, and on a loaded machine
+// 30 particles give fewer than 5 updates a second. Few particles keep the estimator fast, so that
+// what is measured is the serving path (its 10 Hz bound), not the filter's speed.
+if (command !== 'navigate') args.push('--particles', argument('particles', '4'));
 const job = spawn(cli, [...args, '--quiet', '--serve', '0', '--serve-wait'], { stdio: ['ignore', 'pipe', 'pipe'] });
 let stderr = '';
 const url = await new Promise((resolveUrl, reject) => {
@@ -48,6 +53,15 @@ const rate = (times.length - 1) / Math.max(seconds, 1e-9);
 console.log(`pose updates: ${times.length} in ${seconds.toFixed(2)} s = ${rate.toFixed(1)} per second`);
 check(times.length > 10 && rate >= 5, 'the page updates the pose at least 5 times per second');
 
+if (!existsSync(join(out, 'map.pgm'))) {
+  // navigate writes no map.pgm: its page must end at the final pose and have shown the plan.
+  const last = readFileSync(join(out, 'trajectory.tum'), 'utf8').trim().split('\n').pop().split(/\s+/).map(Number);
+  const shown = await page.evaluate(() => ({ pose: window.laserslamReport.live.lastPose, plan: window.laserslamReport.live.maxPlanPoints, landmarks: window.laserslamReport.live.maxLandmarks }));
+  check(Math.hypot(shown.pose[0] - last[1], shown.pose[1] - last[2]) < 1e-3, `the page ends at the final pose (${shown.pose} vs ${last.slice(1, 3)})`);
+  check(shown.plan > 1 && shown.landmarks > 0, `the page showed the plan (${shown.plan} points) and landmarks (${shown.landmarks})`);
+  await browser.close();
+  process.exit();
+}
 const pgm = readPgm(join(out, 'map.pgm'));
 const yaml = readMapYaml(join(out, 'map.yaml'));
 const x0 = Math.round(yaml.originX / yaml.resolution);

@@ -213,7 +213,7 @@ void HeadSlam::process(PendingScan& pending) {
     result_.projection.kept += scan.size();
     filter_->add_scan(scan, odometry);
   }
-  if (live_ != nullptr) publish_rbpf(*live_, *filter_, t, options_.map_export);
+  if (live_ != nullptr) live_publisher_.publish(*live_, *filter_, t, options_.map_export);
   result_.odometry.push_back({t, *start_pose_ * Pose2::between(*first_odometry_, odometry)});
   if (pending.truth) result_.truth.push_back({t, pending.truth->pose});
   ++scans_done_;

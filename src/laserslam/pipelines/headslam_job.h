@@ -17,7 +17,7 @@
 #include "laserslam/io/metrics.h"
 #include "laserslam/perception/attitude_projection.h"
 #include "laserslam/perception/step_odometry.h"
-#include "laserslam/report/live_feed.h"
+#include "laserslam/pipelines/live_frames.h"
 #include "laserslam/sensors/imu_track.h"
 #include "laserslam/sensors/measurement.h"
 #include "laserslam/slam/rbpf.h"
@@ -174,6 +174,7 @@ class HeadSlam {
   std::size_t beams_in_ = 0;
   HeadSlamResult result_;
   LiveFeed* live_ = nullptr;
+  RbpfLivePublisher live_publisher_;
 };
 
 // Runs HeadSlam over the given sources (laser log and IMU log, or one stream holding both, such

@@ -4,14 +4,22 @@
 
 namespace laserslam {
 
-void publish_rbpf(LiveFeed& feed, const Rbpf& filter, double timestamp_s,
-                  const MapExportOptions& map_export) {
+void RbpfLivePublisher::publish(LiveFeed& feed, const Rbpf& filter, double timestamp_s,
+                                const MapExportOptions& map_export) {
   const Particle& best = filter.best();
-  feed.record_pose({timestamp_s, best.pose});
+  const std::optional<Pose2> odometry = filter.last_odometry();
+  if (filter.statistics().updates != updates_ || !odometry_at_update_) {
+    updates_ = filter.statistics().updates;
+    odometry_at_update_ = odometry;
+  }
+  const Pose2 pose = odometry && odometry_at_update_
+                         ? best.pose * Pose2::between(*odometry_at_update_, *odometry)
+                         : best.pose;
+  feed.record_pose({timestamp_s, pose});
   if (!feed.due()) return;
   LiveFrame frame;
   frame.timestamp_s = timestamp_s;
-  frame.pose = best.pose;
+  frame.pose = pose;
   for (const Particle& particle : filter.particles()) {
     frame.particles.emplace_back(particle.pose.x(), particle.pose.y(),
                                  std::exp(particle.log_weight));

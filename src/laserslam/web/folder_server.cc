@@ -55,6 +55,10 @@ FolderServer::FolderServer(std::filesystem::path root, const std::string& host, 
     : impl_(std::make_unique<Impl>()) {
   impl_->root = std::move(root);
   const std::filesystem::path& served = impl_->root;
+  // Browsers ask for a favicon: no content rather than an error in the console.
+  impl_->server.Get("/favicon.ico", [](const httplib::Request&, httplib::Response& response) {
+    response.status = 204;
+  });
   impl_->server.Get(".*", [&served](const httplib::Request& request, httplib::Response& response) {
     serve_file(served, request, response);
   });

@@ -189,6 +189,9 @@ LiveServer::LiveServer(LiveFeed& feed, const std::string& title, const std::stri
   impl.server.Get("/", [&impl](const httplib::Request&, httplib::Response& response) {
     response.set_content(impl.page, "text/html; charset=utf-8");
   });
+  impl.server.Get("/favicon.ico", [](const httplib::Request&, httplib::Response& response) {
+    response.status = 204;
+  });
   impl.server.Get("/events", [&impl](const httplib::Request&, httplib::Response& response) {
     impl.stream(response);
   });

@@ -497,6 +497,8 @@
     y0 = Math.min(0, y0);
     if (y1 <= y0) y1 = y0 + 1;
     const pad = { l: 46, r: 8, t: 18, b: 30 };
+    // Log times are seconds since 1970: the axis counts from the first.
+    const shift = !series.bars && x0 > 1e5 ? x0 : 0;
     const geometry = () => {
       const ratio = window.devicePixelRatio || 1;
       const w = canvas.clientWidth * ratio;
@@ -520,13 +522,16 @@
       ctx.lineTo(g.px(x1), g.py(y0));
       ctx.stroke();
       ctx.fillStyle = '#555';
-      ctx.fillText(formatNumber(y1), 2 * g.ratio, g.py(y1) + 4 * g.ratio);
-      ctx.fillText(formatNumber(y0), 2 * g.ratio, g.py(y0));
-      ctx.fillText(series.x_label + (series.bars ? '' : ': ' + formatNumber(x0) + ' – ' + formatNumber(x1)), pad.l * g.ratio, g.h - 8 * g.ratio);
+      ctx.textAlign = 'right';
+      ctx.fillText(formatNumber(y1), (pad.l - 3) * g.ratio, g.py(y1) + 4 * g.ratio);
+      ctx.fillText(formatNumber(y0), (pad.l - 3) * g.ratio, g.py(y0));
+      ctx.textAlign = 'left';
+      ctx.fillText(series.x_label + (series.bars ? '' : ': ' + formatNumber(x0 - shift) + ' – ' + formatNumber(x1 - shift) + (shift ? ' after ' + formatNumber(shift) : '')), pad.l * g.ratio, g.h - 8 * g.ratio);
       ctx.save();
-      ctx.translate(10 * g.ratio, g.py((y0 + y1) / 2));
+      ctx.translate(12 * g.ratio, g.py((y0 + y1) / 2));
       ctx.rotate(-Math.PI / 2);
-      ctx.fillText(series.y_label, -30 * g.ratio, 0);
+      ctx.textAlign = 'center';
+      ctx.fillText(series.y_label, 0, 0);
       ctx.restore();
       for (const e of state.events) {
         ctx.strokeStyle = e.kind === 'loop_closure' ? '#c00' : 'rgba(0, 0, 0, 0.18)';
@@ -583,7 +588,7 @@
         }
         let best = -1;
         for (let i = 0; i < line.x.length; i += 1) if (best < 0 || Math.abs(line.x[i] - x) < Math.abs(line.x[best] - x)) best = i;
-        if (best >= 0) readout.push(line.name + ' at ' + formatNumber(line.x[best]) + ': ' + formatNumber(line.y[best]));
+        if (best >= 0) readout.push(line.name + ' at ' + formatNumber(line.x[best] - shift) + ': ' + formatNumber(line.y[best]));
       }
       tip.textContent = readout.join('\n');
       tip.style.left = Math.min(e.offsetX + 10, canvas.clientWidth - 200) + 'px';
@@ -688,8 +693,21 @@
         c.draw();
       }
     }
+    for (const run of runs) {
+      for (const image of run.images || []) {
+        const figure = el('figure', { class: 'figure' }, el('img', { src: 'data:image/png;base64,' + image.png, alt: image.caption }), el('figcaption', { text: image.caption }));
+        section.append(figure);
+      }
+    }
     const details = el('details', { open: '' }, el('summary', { text: 'metrics' }), metricsTable(runs));
     section.append(details);
+    for (const run of runs) {
+      if (run.notes) section.append(el('details', {}, el('summary', { text: (multi ? run.title + ': ' : '') + 'report' }), el('pre', { class: 'notes', text: run.notes })));
+    }
+    if (!view.maps.length && !view.layers.length) {
+      view.root.style.display = 'none';
+      toggles.style.display = 'none';
+    }
     view.fit();
     view.draw();
     api.panels.push(panel);
@@ -706,7 +724,7 @@
     const view = new MapView(section);
     view.status.style.display = 'block';
     view.status.textContent = 'connecting…';
-    const live = (api.live = { frames: 0, poseTimes: [], done: false, view, tiles: new Map(), resolution: 0.05, meta: null });
+    const live = (api.live = { frames: 0, poseTimes: [], done: false, lastPose: null, maxPlanPoints: 0, maxLandmarks: 0, view, tiles: new Map(), resolution: 0.05, meta: null });
     const trajectory = { name: 'estimate', t: [], x: [], y: [], theta: [] };
     let path = new Path2D();
     const map = {
@@ -759,10 +777,10 @@
         else path.lineTo(p[1], p[2]);
         trajectory.t.push(p[0]); trajectory.x.push(p[1]); trajectory.y.push(p[2]); trajectory.theta.push(p[3]);
       }
-      if (frame.pose) { pose.value = frame.pose; live.poseTimes.push(performance.now()); }
+      if (frame.pose) { pose.value = frame.pose; live.lastPose = frame.pose; live.poseTimes.push(performance.now()); }
       if (frame.particles) particles.points = frame.particles;
-      if (frame.path) planned.points = frame.path;
-      if (frame.landmarks) landmarks.points = frame.landmarks;
+      if (frame.path) { planned.points = frame.path; live.maxPlanPoints = Math.max(live.maxPlanPoints, frame.path.length); }
+      if (frame.landmarks) { landmarks.points = frame.landmarks; live.maxLandmarks = Math.max(live.maxLandmarks, frame.landmarks.length); }
       live.frames += 1;
       view.status.textContent = (frame.final ? 'finished' : 'running') + ' · t ' + (frame.t || 0).toFixed(1) + ' s · ' + live.frames + ' updates';
       if (!fitted && trajectory.x.length) { fitted = true; view.scale = 30; view.cx = trajectory.x[0]; view.cy = trajectory.y[0]; }
