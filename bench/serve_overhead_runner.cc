@@ -4,7 +4,7 @@
 // does), alternating, and prints per run the CPU time of the estimator's thread, the CPU time of
 // the whole process (the server's encoding included) and the wall time. CPU times are what a
 // shared machine can measure; wall time only means something on an idle one.
-#include <httplib.h>
+#include "laserslam/web/http_library.h"
 #include <time.h>
 
 #include <algorithm>

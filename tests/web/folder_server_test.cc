@@ -1,7 +1,7 @@
 #include "laserslam/web/folder_server.h"
 
 #include <gtest/gtest.h>
-#include <httplib.h>
+#include "laserslam/web/http_library.h"
 
 #include "support/test_support.h"
 #include "laserslam/web/folder_files.h"

@@ -1,6 +1,6 @@
 #include "laserslam/web/folder_server.h"
 
-#include <httplib.h>
+#include "laserslam/web/http_library.h"
 
 #include <fstream>
 #include <sstream>

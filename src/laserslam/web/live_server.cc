@@ -1,6 +1,6 @@
 #include "laserslam/web/live_server.h"
 
-#include <httplib.h>
+#include "laserslam/web/http_library.h"
 
 #include <condition_variable>
 #include <map>
