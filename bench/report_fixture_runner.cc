@@ -22,7 +22,8 @@ laserslam::ReportMap synthetic_map(int cells) {
   map.resolution_m = 0.05;
   map.cells.assign(static_cast<std::size_t>(cells) * static_cast<std::size_t>(cells), 8);
   std::mt19937 rng(7);
-  std::uniform_int_distribution<int> free_value(0, 40);
+  // Free space as a filter leaves it (near 0, a few values), with sparse clutter.
+  std::uniform_int_distribution<int> draw(0, 999);
   for (int y = 0; y < cells; ++y) {
     for (int x = 0; x < cells; ++x) {
       std::uint8_t& cell = map.cells[static_cast<std::size_t>(y) * static_cast<std::size_t>(cells) +
@@ -33,7 +34,8 @@ laserslam::ReportMap synthetic_map(int cells) {
       } else if ((x / 100 + y / 100) % 7 == 3) {
         cell = laserslam::ReportMap::kUnknown;
       } else {
-        cell = static_cast<std::uint8_t>(free_value(rng));
+        const int r = draw(rng);
+        cell = r < 2 ? 240 : (r < 60 ? 30 : 5);
       }
     }
   }

@@ -4,7 +4,7 @@
 // does), alternating, and prints per run the CPU time of the estimator's thread, the CPU time of
 // the whole process (the server's encoding included) and the wall time. CPU times are what a
 // shared machine can measure; wall time only means something on an idle one.
-#include "laserslam/web/http_library.h"
+#include <sys/resource.h>
 #include <time.h>
 
 #include <algorithm>
@@ -12,7 +12,6 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
-#include <sys/resource.h>
 #include <thread>
 #include <vector>
 
@@ -20,6 +19,7 @@
 #include "laserslam/pipelines/headslam_job.h"
 #include "laserslam/pipelines/headslam_presets.h"
 #include "laserslam/report/live_feed.h"
+#include "laserslam/web/http_library.h"
 #include "laserslam/web/live_server.h"
 
 namespace {
@@ -111,7 +111,8 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::atoi(argv[i + 1]);
   }
   if (log.empty() || imu.empty() || repeats < 1) {
-    std::fprintf(stderr, "usage: serve_overhead_runner --log LASER.log --imu IMU.log [--repeats N]\n");
+    std::fprintf(stderr,
+                 "usage: serve_overhead_runner --log LASER.log --imu IMU.log [--repeats N]\n");
     return 2;
   }
   const char* names[] = {"no --serve", "--serve, no page", "--serve, page attached"};

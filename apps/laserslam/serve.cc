@@ -9,8 +9,8 @@ namespace laserslam::cli {
 void ServeArguments::add_to(CLI::App& command) {
   command
       .add_option("--serve", port,
-                   "Serve a live page of the run on this port (0: any free port); the URL is "
-                   "printed on stderr")
+                  "Serve a live page of the run on this port (0: any free port); the URL is "
+                  "printed on stderr")
       ->check(CLI::Range(0, 65535));
   command.add_option("--serve-host", host,
                      "Address the live page listens on (default 127.0.0.1, this machine only)");

@@ -32,7 +32,20 @@ for (const [name, setup] of [
     // eslint-disable-next-line no-new-func
     new Function('view', code)(view);
     view.draw();
-    return view.benchmarkPan(count, 6);
+    const plain = await view.benchmarkPan(count, 6);
+    // Again, reading a pixel back after each draw: that waits for the rasterization, so the
+    // draw time then includes the pixels, not only the commands.
+    const draw = view.draw.bind(view);
+    view.draw = () => {
+      const start = performance.now();
+      draw();
+      view.mapCanvas.getContext('2d').getImageData(0, 0, 1, 1);
+      view.overlayCanvas.getContext('2d').getImageData(0, 0, 1, 1);
+      view.lastDrawMs = performance.now() - start;
+    };
+    const flushed = await view.benchmarkPan(count, 6);
+    view.draw = draw;
+    return { intervals: plain.intervals, draws: plain.draws, rastered: flushed.draws, rastered_intervals: flushed.intervals };
   }, [setup, frames]);
   const intervals = stats(run.intervals);
   const draws = stats(run.draws);
@@ -40,6 +53,8 @@ for (const [name, setup] of [
     fps_median: 1000 / intervals.median,
     interval_ms: intervals,
     draw_ms: draws,
+    draw_and_raster_ms: stats(run.rastered),
+    interval_with_raster_ms: stats(run.rastered_intervals),
     frames_over_16_7_ms: run.intervals.filter((v) => v > 1000 / 60 + 1).length,
   };
 }

@@ -16,8 +16,8 @@ TEST(ReportCellByte, KeepsTheClassOfMapPgmForEveryProbability) {
     const double p = 0.01 + 0.98 * i / 10000.0;
     grid.set_probability({0, 0}, p);
     const CellState expected = cell_state(grid, {0, 0}, options);
-    const std::uint8_t byte = report_cell_byte(grid.probability({0, 0}),
-                                               options.occupied_probability, options.free_probability);
+    const std::uint8_t byte = report_cell_byte(
+        grid.probability({0, 0}), options.occupied_probability, options.free_probability);
     const double shown = byte / 254.0;
     const CellState page = shown > options.occupied_probability ? CellState::kOccupied
                            : shown < options.free_probability   ? CellState::kFree
@@ -47,7 +47,7 @@ TEST(ReportMap, PyramidEndsWithOneTileAndKeepsThinWalls) {
   ReportMap map;
   map.width_cells = 1000;
   map.height_cells = 300;
-  map.cells.assign(1000 * 300, 0);       // free
+  map.cells.assign(1000 * 300, 0);                                // free
   for (int y = 0; y < 300; ++y) map.cells[y * 1000 + 501] = 254;  // a one-cell wall
   const nlohmann::json json = report_map_json(map, 256);
   const auto& levels = json.at("levels");

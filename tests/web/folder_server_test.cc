@@ -1,10 +1,10 @@
 #include "laserslam/web/folder_server.h"
 
 #include <gtest/gtest.h>
-#include "laserslam/web/http_library.h"
 
-#include "support/test_support.h"
 #include "laserslam/web/folder_files.h"
+#include "laserslam/web/http_library.h"
+#include "support/test_support.h"
 
 namespace laserslam {
 namespace {
@@ -75,8 +75,7 @@ TEST_F(FolderServerTest, IsReadOnly) {
 TEST(ResolveInFolder, NamesOnlyFilesBelowTheRoot) {
   const testing::TemporaryDirectory root;
   testing::write_text_file(root / "a.txt", "a");
-  EXPECT_EQ(resolve_in_folder(root.path(), "/a.txt"),
-            std::filesystem::canonical(root / "a.txt"));
+  EXPECT_EQ(resolve_in_folder(root.path(), "/a.txt"), std::filesystem::canonical(root / "a.txt"));
   EXPECT_FALSE(resolve_in_folder(root.path(), "a.txt"));  // not a request path
   EXPECT_FALSE(resolve_in_folder(root.path(), "/../a.txt"));
   EXPECT_FALSE(resolve_in_folder(root.path(), std::string("/a.txt\0x", 8)));

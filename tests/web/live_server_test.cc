@@ -22,7 +22,8 @@ std::vector<nlohmann::json> read_events(int port) {
          end = buffer.find("\n\n")) {
       const std::string message = buffer.substr(0, end);
       buffer.erase(0, end + 2);
-      if (message.rfind("data: ", 0) == 0) events.push_back(nlohmann::json::parse(message.substr(6)));
+      if (message.rfind("data: ", 0) == 0)
+        events.push_back(nlohmann::json::parse(message.substr(6)));
     }
     return true;
   });

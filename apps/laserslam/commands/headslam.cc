@@ -3,13 +3,13 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "serve.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/log_source.h"
 #include "laserslam/io/marker_file.h"
 #include "laserslam/pipelines/headslam_outputs.h"
 #include "laserslam/pipelines/headslam_presets.h"
 #include "laserslam/pipelines/live_frames.h"
+#include "serve.h"
 
 namespace laserslam::cli {
 namespace {

@@ -7,12 +7,12 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "serve.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/pipelines/live_frames.h"
 #include "laserslam/pipelines/navigation_run.h"
 #include "laserslam/sim/scenarios.h"
 #include "laserslam/sim/worlds.h"
+#include "serve.h"
 
 namespace laserslam::cli {
 namespace {

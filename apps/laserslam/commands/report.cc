@@ -37,9 +37,9 @@ void make_report(const ReportArguments& arguments) {
       runs.push_back(std::move(run));
     }
   }
-  const std::string title =
-      arguments.title.empty() ? "laserslam: " + std::to_string(runs.size()) + " runs"
-                              : arguments.title;
+  const std::string title = arguments.title.empty()
+                                ? "laserslam: " + std::to_string(runs.size()) + " runs"
+                                : arguments.title;
   write_file_atomically(arguments.out, report_page(title, runs));
   if (!arguments.quiet) {
     std::printf("%zu runs in %s\n", runs.size(), arguments.out.c_str());

@@ -5,7 +5,9 @@
 #include "commands.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/log_source.h"
+#include "laserslam/pipelines/live_frames.h"
 #include "laserslam/pipelines/slam_job.h"
+#include "serve.h"
 
 namespace laserslam::cli {
 namespace {
@@ -21,6 +23,7 @@ struct SlamArguments {
   double range_max_m = 0.0;
   bool quiet = false;
   ConfigArguments config;
+  ServeArguments serve;
 };
 
 // Passes a source through and keeps its CARMEN statistics (bad lines) when it is done.
@@ -68,6 +71,7 @@ void add_slam_command(CLI::App& app) {
                     "Count malformed lines and go on instead of stopping");
   command->add_flag("--quiet", arguments->quiet, "No progress output");
   arguments->config.add_to(*command);
+  arguments->serve.add_to(*command);
   command->callback([arguments, particles, threads] {
     SlamJobOptions options = arguments->config.load(SlamJobOptions{});
     if (particles->count() > 0) options.slam.particles = arguments->particles;
@@ -90,8 +94,9 @@ void add_slam_command(CLI::App& app) {
     };
     open();  // fails early on a missing or unreadable log
     const OutputDirectory output_directory(arguments->out);
+    LiveSession live(arguments->serve, "laserslam slam: " + arguments->log);
     ProgressReporter progress("slam", "scans", !arguments->quiet);
-    SlamJobResult result = run_slam_job(open, options, resume, progress.callback());
+    SlamJobResult result = run_slam_job(open, options, resume, progress.callback(), live.feed());
     progress.finish();
     result.metrics.set("peak_rss_mib", static_cast<double>(peak_rss_kib()) / 1024.0);
     result.metrics.set("bad_lines", bad_lines->bad_lines);
@@ -100,6 +105,7 @@ void add_slam_command(CLI::App& app) {
                    bad_lines->bad_lines, bad_lines->first_bad_line_errors.front().c_str());
     }
     write_slam_job_outputs(arguments->out, result, options, open);
+    live.finish(final_frame(result.trajectory, result.state.grid, options.map_export));
     if (!arguments->quiet) {
       std::printf("%zu scans, %zu updates, %zu resamplings, %.1f s; outputs in %s\n",
                   result.statistics.scans, result.statistics.updates, result.statistics.resamplings,

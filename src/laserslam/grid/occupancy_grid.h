@@ -81,8 +81,10 @@ class OccupancyGrid {
   void for_each_tile(Visit&& visit) const {
     for (int ty = 0; ty < tiles_high_; ++ty) {
       for (int tx = 0; tx < tiles_wide_; ++tx) {
-        const std::shared_ptr<Tile>& tile = tiles_[tile_slot(tile_origin_.x + tx, tile_origin_.y + ty)];
-        if (tile) visit(tile_origin_.x + tx, tile_origin_.y + ty, static_cast<const Tile*>(tile.get()));
+        const std::shared_ptr<Tile>& tile =
+            tiles_[tile_slot(tile_origin_.x + tx, tile_origin_.y + ty)];
+        if (tile)
+          visit(tile_origin_.x + tx, tile_origin_.y + ty, static_cast<const Tile*>(tile.get()));
       }
     }
   }

@@ -8,10 +8,10 @@
 
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/image_file.h"
-#include "laserslam/pipelines/job_reports.h"
-#include "laserslam/report/report_html.h"
 #include "laserslam/pipelines/headslam_experiment.h"
 #include "laserslam/pipelines/headslam_report_parts.h"
+#include "laserslam/pipelines/job_reports.h"
+#include "laserslam/report/report_html.h"
 // The Markdown report of `laserslam experiment headslam` (declared in headslam_experiment.h):
 // the opening, the tables in plan order (headslam_report_parts.h), the paper's findings, a map
 

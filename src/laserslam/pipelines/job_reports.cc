@@ -151,7 +151,8 @@ RunReport navigation_run_report(const NavigationRunResult& result, const Navigat
   run.point_sets.push_back(landmark_points(result.landmarks, &site.landmarks));
   ReportPointSet goal{"start and goal", "#000000", {}};
   goal.points.push_back({"start", result.task.start.translation(), {}, {}});
-  goal.points.push_back({"goal", result.task.goal, {}, {{"reached", result.reached ? "yes" : "no"}}});
+  goal.points.push_back(
+      {"goal", result.task.goal, {}, {{"reached", result.reached ? "yes" : "no"}}});
   run.point_sets.push_back(std::move(goal));
   run.metrics = result.metrics;
   return run;
@@ -167,15 +168,15 @@ RunReport lawn_run_report(const LawnJobResult& result, const LawnJobOptions& opt
   ReportShapes outlines{"fitted rectangles", "#e07b00", true, {}};
   for (const LawnObject& object : result.objects) {
     const OrientedRectangle& r = object.fitted.rectangle;
-    centres.points.push_back({std::string(lawn_layer_name(object.layer)) + " " +
-                                  std::to_string(object.id),
-                              r.center_m,
-                              {},
-                              {{"length", format_metres(r.length_m)},
-                               {"width", format_metres(r.width_m)},
-                               {"height", format_metres(object.height_m)},
-                               {"fit rms", format_metres(object.fitted.rms_residual_m)},
-                               {"points", std::to_string(object.points)}}});
+    centres.points.push_back(
+        {std::string(lawn_layer_name(object.layer)) + " " + std::to_string(object.id),
+         r.center_m,
+         {},
+         {{"length", format_metres(r.length_m)},
+          {"width", format_metres(r.width_m)},
+          {"height", format_metres(object.height_m)},
+          {"fit rms", format_metres(object.fitted.rms_residual_m)},
+          {"points", std::to_string(object.points)}}});
     const auto corners = r.corners();
     outlines.polylines.emplace_back(corners.begin(), corners.end());
   }
@@ -191,10 +192,15 @@ RunReport eval_run_report(const EvalJobResult& result) {
   run.command = "eval";
   run.trajectories = {{"estimate", TrajectoryRole::kEstimate, result.estimate.poses}};
   if (result.ate) {
-    run.trajectories.push_back(
-        {"estimate aligned onto the reference", TrajectoryRole::kOther, result.ate->aligned_estimate});
-    ReportSeries ate{"absolute trajectory error after alignment", "time (s)", "error (m)", false,
-                     false, {}, {{"position error", {}, {}}}};
+    run.trajectories.push_back({"estimate aligned onto the reference", TrajectoryRole::kOther,
+                                result.ate->aligned_estimate});
+    ReportSeries ate{"absolute trajectory error after alignment",
+                     "time (s)",
+                     "error (m)",
+                     false,
+                     false,
+                     {},
+                     {{"position error", {}, {}}}};
     for (const AbsolutePoseError& e : result.ate->errors) {
       ate.lines[0].x.push_back(e.timestamp_s);
       ate.lines[0].y.push_back(e.translation_m);
@@ -203,7 +209,12 @@ RunReport eval_run_report(const EvalJobResult& result) {
   }
   if (result.relations) {
     ReportSeries relations{"relation errors (Kümmerle et al. 2009), at each relation's first time",
-                           "time (s)", "error (m)", false, false, {}, {{"translation", {}, {}}}};
+                           "time (s)",
+                           "error (m)",
+                           false,
+                           false,
+                           {},
+                           {{"translation", {}, {}}}};
     for (const RelationError& e : result.relations->errors) {
       relations.lines[0].x.push_back(e.timestamp1_s);
       relations.lines[0].y.push_back(e.translation_m);

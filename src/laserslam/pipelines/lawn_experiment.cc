@@ -13,11 +13,11 @@
 #include "laserslam/io/image_file.h"
 #include "laserslam/io/number_format.h"
 #include "laserslam/perception/lawn_map_output.h"
+#include "laserslam/pipelines/job_reports.h"
 #include "laserslam/pipelines/lawn_truth.h"
+#include "laserslam/report/report_html.h"
 #include "laserslam/sim/scenarios.h"
 #include "laserslam/sim/simulation.h"
-#include "laserslam/pipelines/job_reports.h"
-#include "laserslam/report/report_html.h"
 
 namespace laserslam {
 namespace {

@@ -12,8 +12,8 @@
 #include "laserslam/io/number_format.h"
 #include "laserslam/io/tum_file.h"
 #include "laserslam/perception/lawn_map_output.h"
-#include "laserslam/pipelines/station_refinement.h"
 #include "laserslam/pipelines/job_reports.h"
+#include "laserslam/pipelines/station_refinement.h"
 #include "laserslam/report/report_html.h"
 
 namespace laserslam {

@@ -3,6 +3,20 @@
 #include <cmath>
 
 namespace laserslam {
+namespace {
+
+// x, y and weight of each particle (RBPF and FastSLAM particles both have pose and log_weight).
+template <typename Particles>
+std::vector<Eigen::Vector3d> particle_points(const Particles& particles) {
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(particles.size());
+  for (const auto& particle : particles) {
+    points.emplace_back(particle.pose.x(), particle.pose.y(), std::exp(particle.log_weight));
+  }
+  return points;
+}
+
+}  // namespace
 
 void RbpfLivePublisher::publish(LiveFeed& feed, const Rbpf& filter, double timestamp_s,
                                 const MapExportOptions& map_export) {
@@ -20,10 +34,7 @@ void RbpfLivePublisher::publish(LiveFeed& feed, const Rbpf& filter, double times
   LiveFrame frame;
   frame.timestamp_s = timestamp_s;
   frame.pose = pose;
-  for (const Particle& particle : filter.particles()) {
-    frame.particles.emplace_back(particle.pose.x(), particle.pose.y(),
-                                 std::exp(particle.log_weight));
-  }
+  frame.particles = particle_points(filter.particles());
   frame.map = std::make_shared<const OccupancyGrid>(best.grid);
   frame.map_export = map_export;
   feed.offer(std::move(frame));
@@ -37,10 +48,7 @@ void publish_fastslam(LiveFeed& feed, const FastSlam& filter, const Pose2& estim
   LiveFrame frame;
   frame.timestamp_s = timestamp_s;
   frame.pose = estimate;
-  for (const FastSlamParticle& particle : filter.particles()) {
-    frame.particles.emplace_back(particle.pose.x(), particle.pose.y(),
-                                 std::exp(particle.log_weight));
-  }
+  frame.particles = particle_points(filter.particles());
   for (const LandmarkEstimate& landmark : filter.best_landmarks()) {
     frame.landmarks.push_back(landmark.mean);
   }

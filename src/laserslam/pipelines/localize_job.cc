@@ -6,8 +6,8 @@
 #include "laserslam/common/error.h"
 #include "laserslam/common/validate.h"
 #include "laserslam/io/tum_file.h"
-#include "laserslam/pipelines/scan_stream.h"
 #include "laserslam/pipelines/job_reports.h"
+#include "laserslam/pipelines/scan_stream.h"
 #include "laserslam/report/report_html.h"
 
 namespace laserslam {

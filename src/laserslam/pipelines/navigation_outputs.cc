@@ -5,8 +5,8 @@
 #include "laserslam/io/carmen_writer.h"
 #include "laserslam/io/tum_file.h"
 #include "laserslam/pipelines/map_plot.h"
-#include "laserslam/pipelines/navigation_run.h"
 #include "laserslam/pipelines/navigation_report.h"
+#include "laserslam/pipelines/navigation_run.h"
 #include "laserslam/report/report_html.h"
 
 namespace laserslam {

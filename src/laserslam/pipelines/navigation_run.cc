@@ -8,9 +8,9 @@
 #include "laserslam/common/validate.h"
 #include "laserslam/geometry/angle.h"
 #include "laserslam/pipelines/landmark_truth.h"
+#include "laserslam/pipelines/live_frames.h"
 #include "laserslam/sim/robot_simulation.h"
 #include "laserslam/sim/scenarios.h"
-#include "laserslam/pipelines/live_frames.h"
 
 namespace laserslam {
 

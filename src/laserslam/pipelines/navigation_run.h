@@ -142,8 +142,7 @@ struct NavigationRunResult {
 // `live`: a live page's feed (--serve), or nullptr.
 NavigationRunResult run_navigation(const ScenarioOptions& scenario, const NavigationSite& site,
                                    const NavigationTask& task, const NavigationRunOptions& options,
-                                   const ProgressCallback& progress = {},
-                                   LiveFeed* live = nullptr);
+                                   const ProgressCallback& progress = {}, LiveFeed* live = nullptr);
 
 // navigation.png (site, laser map, landmarks, planned, shortest and driven paths), laser.log
 // (CARMEN: scans, odometry, truth), trajectory.tum, truth.tum, plans.json, landmarks.json,

@@ -10,6 +10,7 @@
 #include "laserslam/io/carmen_writer.h"
 #include "laserslam/io/tum_file.h"
 #include "laserslam/pipelines/job_reports.h"
+#include "laserslam/pipelines/live_frames.h"
 #include "laserslam/report/report_html.h"
 
 namespace laserslam {
@@ -28,8 +29,8 @@ void SlamJobOptions::validate() const {
 }
 
 SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& options,
-                           const std::optional<SlamState>& resume,
-                           const ProgressCallback& progress) {
+                           const std::optional<SlamState>& resume, const ProgressCallback& progress,
+                           LiveFeed* live) {
   options.validate();
   const auto start_time = std::chrono::steady_clock::now();
   const bool with_odometry = options.slam.motion_source == MotionSource::kOdometry;
@@ -53,8 +54,11 @@ SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& optio
   SlamJobResult result;
   const auto source = open();
   ScanStream stream(*source, laser, with_odometry);
+  RbpfLivePublisher live_publisher;
   while (auto item = stream.next()) {
     filter.add_scan(*item->scan, item->odometry);
+    if (live != nullptr)
+      live_publisher.publish(*live, filter, item->scan->timestamp_s, options.map_export);
     result.filter_trajectory.push_back({item->scan->timestamp_s, Pose2()});
     if (item->odometry) result.odometry.push_back({item->scan->timestamp_s, *item->odometry});
     if (progress && filter.statistics().scans % 16 == 0) {

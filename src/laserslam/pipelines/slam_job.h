@@ -15,6 +15,8 @@
 
 namespace laserslam {
 
+class LiveFeed;  // report/live_feed.h: a live page's feed (--serve), after every scan
+
 struct SlamJobOptions {
   RbpfOptions slam;
   RefinementOptions refinement;
@@ -48,7 +50,7 @@ struct SlamJobResult {
 // odometry mode, or the state does not fit the options.
 SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& options,
                            const std::optional<SlamState>& resume = std::nullopt,
-                           const ProgressCallback& progress = {});
+                           const ProgressCallback& progress = {}, LiveFeed* live = nullptr);
 
 // map.pgm/yaml/png, trajectory.tum, filter_trajectory.tum, neff.csv, state.lss, metrics.json
 // and, when `open` is given, corrected.log (CARMEN, the log with its scans at the corrected

@@ -2,8 +2,8 @@
 
 #include <Eigen/Core>
 #include <chrono>
-#include <memory>
 #include <condition_variable>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <vector>
@@ -25,8 +25,8 @@ struct LiveFrame {
   std::vector<Eigen::Vector2d> path;       // the plan being followed
   std::vector<Eigen::Vector2d> landmarks;
   std::shared_ptr<const OccupancyGrid> map;  // a copy: the estimator goes on with its own
-  MapExportOptions map_export;  // the thresholds the page classifies cells by
-  bool final = false;           // the job's result: the last frame
+  MapExportOptions map_export;               // the thresholds the page classifies cells by
+  bool final = false;                        // the job's result: the last frame
 };
 
 // The hand-over from the estimator's thread to the server's: the estimator offers a frame at

@@ -29,6 +29,8 @@ std::string script_safe(const std::string& json) {
   return out;
 }
 
+}  // namespace
+
 std::string html_escape(const std::string& text) {
   std::string out;
   for (const char c : text) {
@@ -51,8 +53,6 @@ std::string html_escape(const std::string& text) {
   }
   return out;
 }
-
-}  // namespace
 
 std::string report_page(const std::string& title, const std::vector<nlohmann::json>& runs,
                         const std::string& live_events) {

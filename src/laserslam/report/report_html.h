@@ -15,6 +15,9 @@ namespace laserslam {
 std::string report_page(const std::string& title, const std::vector<nlohmann::json>& runs,
                         const std::string& live_events = "");
 
+// Text for HTML: < > & " as entities.
+std::string html_escape(const std::string& text);
+
 // Writes `directory/report.html` (atomically) for one run.
 void write_report_html(const std::filesystem::path& directory, const RunReport& run);
 

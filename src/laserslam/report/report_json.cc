@@ -47,9 +47,9 @@ nlohmann::json trajectory_json(const ReportTrajectory& trajectory) {
     y.push_back(rounded(pose.pose.y()));
     theta.push_back(rounded(pose.pose.theta(), 5));
   }
-  return {{"name", trajectory.name}, {"role", role_name(trajectory.role)},
-          {"t", t},                  {"x", x},
-          {"y", y},                  {"theta", theta}};
+  return {
+      {"name", trajectory.name}, {"role", role_name(trajectory.role)}, {"t", t}, {"x", x}, {"y", y},
+      {"theta", theta}};
 }
 
 nlohmann::json point_set_json(const ReportPointSet& set) {
@@ -109,9 +109,8 @@ nlohmann::json series_json(const ReportSeries& series) {
   for (const ReportLine& line : series.lines) {
     lines.push_back({{"name", line.name}, {"x", numbers(line.x, 6)}, {"y", numbers(line.y, 5)}});
   }
-  return {{"title", series.title},     {"x_label", series.x_label},
-          {"y_label", series.y_label}, {"bars", series.bars},
-          {"timeline", series.timeline}, {"categories", series.categories},
+  return {{"title", series.title}, {"x_label", series.x_label},   {"y_label", series.y_label},
+          {"bars", series.bars},   {"timeline", series.timeline}, {"categories", series.categories},
           {"lines", lines}};
 }
 

@@ -59,8 +59,8 @@ nlohmann::json level_json(const ByteRaster& level, int factor, int tile_cells) {
     for (int x0 = 0; x0 < level.width; x0 += tile_cells) {
       const int w = std::min(tile_cells, level.width - x0);
       const int h = std::min(tile_cells, level.height - y0);
-      tiles.push_back({{"x", x0}, {"y", y0}, {"w", w}, {"h", h},
-                       {"png", tile_png(level, x0, y0, w, h)}});
+      tiles.push_back(
+          {{"x", x0}, {"y", y0}, {"w", w}, {"h", h}, {"png", tile_png(level, x0, y0, w, h)}});
     }
   }
   return {{"factor", factor}, {"width", level.width}, {"height", level.height}, {"tiles", tiles}};

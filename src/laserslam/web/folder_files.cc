@@ -4,6 +4,8 @@
 #include <sstream>
 #include <vector>
 
+#include "laserslam/report/report_html.h"
+
 namespace laserslam {
 namespace {
 
@@ -14,24 +16,6 @@ bool is_within(const std::filesystem::path& root, const std::filesystem::path& p
     if (p == path.end() || *p != *r) return false;
   }
   return true;
-}
-
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    if (c == '<') {
-      out += "&lt;";
-    } else if (c == '>') {
-      out += "&gt;";
-    } else if (c == '&') {
-      out += "&amp;";
-    } else if (c == '"') {
-      out += "&quot;";
-    } else {
-      out += c;
-    }
-  }
-  return out;
 }
 
 }  // namespace
@@ -93,11 +77,12 @@ std::string folder_index_html(const std::filesystem::path& root,
   page << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>laserslam "
           "runs</title></head>\n<body style=\"font-family: sans-serif\">\n<h1>Reports</h1>\n<ul>\n";
   for (const std::string& report : reports) {
-    page << "<li><a href=\"/" << escaped(report) << "\">" << escaped(report) << "</a></li>\n";
+    page << "<li><a href=\"/" << html_escape(report) << "\">" << html_escape(report)
+         << "</a></li>\n";
   }
   page << "</ul>\n<h2>Files</h2>\n<ul>\n";
   for (const std::string& entry : entries) {
-    page << "<li><a href=\"/" << escaped(entry) << "\">" << escaped(entry) << "</a></li>\n";
+    page << "<li><a href=\"/" << html_escape(entry) << "\">" << html_escape(entry) << "</a></li>\n";
   }
   page << "</ul>\n</body></html>\n";
   return page.str();

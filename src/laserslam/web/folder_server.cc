@@ -1,13 +1,12 @@
 #include "laserslam/web/folder_server.h"
 
-#include "laserslam/web/http_library.h"
-
 #include <fstream>
 #include <sstream>
 #include <thread>
 
 #include "laserslam/common/error.h"
 #include "laserslam/web/folder_files.h"
+#include "laserslam/web/http_library.h"
 
 namespace laserslam {
 

@@ -1,7 +1,5 @@
 #include "laserslam/web/live_server.h"
 
-#include "laserslam/web/http_library.h"
-
 #include <condition_variable>
 #include <map>
 #include <mutex>
@@ -12,6 +10,7 @@
 #include "laserslam/report/report_html.h"
 #include "laserslam/report/report_json.h"
 #include "laserslam/report/report_map.h"
+#include "laserslam/web/http_library.h"
 
 namespace laserslam {
 namespace {
@@ -66,7 +65,8 @@ struct LiveServer::Impl {
 
   explicit Impl(LiveFeed& live_feed) : feed(live_feed) {}
 
-  void apply_map(std::shared_ptr<const OccupancyGrid> snapshot, const MapExportOptions& thresholds) {
+  void apply_map(std::shared_ptr<const OccupancyGrid> snapshot,
+                 const MapExportOptions& thresholds) {
     const OccupancyGrid& map = *snapshot;
     std::map<TileKey, const OccupancyGrid::Tile*> addresses;
     std::vector<std::pair<TileKey, nlohmann::json>> encoded;
@@ -181,8 +181,7 @@ struct LiveServer::Impl {
   }
 };
 
-LiveServer::LiveServer(LiveFeed& feed, const std::string& title, const std::string& host,
-                       int port)
+LiveServer::LiveServer(LiveFeed& feed, const std::string& title, const std::string& host, int port)
     : impl_(std::make_unique<Impl>(feed)) {
   impl_->page = report_page(title, {}, "/events");
   Impl& impl = *impl_;
