@@ -23,7 +23,7 @@ add_dependencies(apps_tests laserslam_cli)
 # playwright-core is missing; the sanitizer build skips them (its binaries are slow, and the page
 # and the HTTP path are the Release suite's to test).
 find_program(LASERSLAM_NODE node)
-set(browser_tests report_page live_headslam live_navigate)
+set(browser_tests report_page live_slam live_headslam live_navigate)
 foreach(name ${browser_tests})
   set(script "${CMAKE_CURRENT_SOURCE_DIR}/browser/report_page_test.mjs")
   set(extra --datasets "${LASERSLAM_DATASETS_DIR}")

@@ -20,15 +20,16 @@ if (command === 'navigate') {
 } else {
   await run(cli, ['sim', '--scenario', 'corridor-open', '--out', sim, '--seed', '1']);
   args = command === 'slam'
-    ? ['slam', '--log', join(sim, 'laser.log'), '--out', out]
+    ? ['slam', '--log', join(sim, 'laser.log'), '--out', out, '--no-odometry'] // a walk: no wheels
     : ['headslam', '--log', join(sim, 'laser.log'), '--imu', join(sim, 'imu.log'), '--out', out];
 }
 // The page can update the pose only as often as the estimator moves it: an RBPF moves at its
 // updates (every 0.5 m or so), each costing the particles' scan matching, and on a loaded machine
 // 30 particles give fewer than 5 updates a second. Few particles keep the estimator fast, so that
-// what is measured is the serving path (its 10 Hz bound), not the filter's speed.
+// what is measured is the serving path, not the filter's speed; 20 updates a second at most
+// (the default is 10) keeps bursts of poses from falling under 5 a second by jitter alone.
 if (command !== 'navigate') args.push('--particles', argument('particles', '4'));
-const job = spawn(cli, [...args, '--quiet', '--serve', '0', '--serve-wait'], { stdio: ['ignore', 'pipe', 'pipe'] });
+const job = spawn(cli, [...args, '--quiet', '--serve', '0', '--serve-wait', '--serve-rate', '20'], { stdio: ['ignore', 'pipe', 'pipe'] });
 let stderr = '';
 const url = await new Promise((resolveUrl, reject) => {
   job.stderr.on('data', (chunk) => {
