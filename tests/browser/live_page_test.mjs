@@ -74,7 +74,10 @@ for (let i = 0; i < cells.length; i += 1) {
   const expected = pgm.pixels[i] === 0 ? 2 : pgm.pixels[i] === 254 ? 1 : 0;
   const shown = cells[i] === 3 ? 0 : cells[i];
   if (expected === 2) occupied += 1;
-  if (shown !== expected) differ += 1;
+  if (shown !== expected) {
+    differ += 1;
+    if (differ <= 5) console.log(`differs at pixel (${i % pgm.width}, ${Math.floor(i / pgm.width)}): map.pgm ${pgm.pixels[i]}, page class ${cells[i]}`);
+  }
 }
 check(occupied > 100 && differ === 0, `the page's final map equals map.pgm (${pgm.width}×${pgm.height}, ${occupied} occupied, ${differ} cells differ)`);
 if (differ && process.exitCode === undefined) fail('maps differ');

@@ -76,6 +76,35 @@ TEST(LiveServer, SendsTheWholeMapOnceThenOnlyChangedTilesAndEndsWithTheFinalFram
   EXPECT_EQ(last["pose"][0], 2.0);
 }
 
+TEST(LiveServer, ClearsATileTheNewMapLacks) {
+  // When another particle becomes the best, its map may lack a tile the page was shown.
+  LiveFeed feed(0.0);
+  LiveServer server(feed, "test", "127.0.0.1", 0);
+  std::vector<nlohmann::json> events;
+  std::thread page([&] { events = read_events(server.port()); });
+  ASSERT_TRUE(server.wait_for_page(std::chrono::seconds(10)));
+  OccupancyGrid first;
+  first.set_probability({0, 0}, 0.9);
+  first.set_probability({200, 70}, 0.9);
+  feed.offer(frame_with(first, 1.0));
+  for (int i = 0; i < 200 && events.empty(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  OccupancyGrid second;  // tile (3, 1) never allocated
+  second.set_probability({0, 0}, 0.9);
+  feed.finish(frame_with(second, 2.0));
+  server.drain(std::chrono::seconds(10));
+  page.join();
+  ASSERT_GE(events.size(), 2U);
+  const nlohmann::json& last = events.back();
+  ASSERT_TRUE(last.contains("map"));
+  bool cleared = false;
+  for (const auto& tile : last["map"]["tiles"]) {
+    if (tile["x"] == 3 && tile["y"] == 1) cleared = true;
+  }
+  EXPECT_TRUE(cleared);
+}
+
 TEST(LiveFeed, MergesThePosesOfAFrameTheServerHasNotTaken) {
   LiveFeed feed(0.0);
   feed.record_pose({1.0, Pose2()});

@@ -71,7 +71,7 @@ RunReport slam_run_report(const SlamJobResult& result, const SlamJobOptions& opt
   RunReport run;
   run.title = "slam";
   run.command = "slam";
-  run.frame = log_frame("log", result.odometry);
+  run.frame = log_frame("log", result.trajectory);  // odometry is empty with --no-odometry
   run.map = grid_report_map(result.state.grid, options.map_export);
   run.trajectories = {{"estimate", TrajectoryRole::kEstimate, result.trajectory},
                       {"filter (best particle)", TrajectoryRole::kOther, result.filter_trajectory},

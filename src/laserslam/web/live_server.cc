@@ -78,6 +78,14 @@ struct LiveServer::Impl {
         encoded.emplace_back(key, grid_tile_json(map, tx, ty, thresholds));
       }
     });
+    // A tile the new map lacks (another particle became the best, one that never saw there)
+    // is sent once more, all unknown, so that the page forgets it.
+    for (const auto& entry : previous_tiles) {
+      const TileKey& key = entry.first;
+      if (addresses.count(key) == 0) {
+        encoded.emplace_back(key, grid_tile_json(map, key.first, key.second, thresholds));
+      }
+    }
     const std::lock_guard lock(mutex);
     for (auto& [key, tile] : encoded) state.tiles[key] = {++tile_version, std::move(tile)};
     state.map_meta = {{"resolution_m", map.resolution_m()},
