@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   add_fastslam_command(app);
   add_landmarks_command(app);
   add_navigate_command(app);
+  add_record_command(app);
   add_lawn_commands(app);
   add_report_command(app);
   add_view_command(app);

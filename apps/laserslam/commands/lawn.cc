@@ -17,10 +17,16 @@
 namespace laserslam::cli {
 namespace {
 
-// Everything `laserslam lawn` takes from --config / --set.
+// Everything `laserslam lawn` takes from --config / --set. The station poses are refined by
+// matching their level scans unless asked not to: over 10 seeds the refined map's worst object
+// error is lower at every GPS noise from 2 to 50 cm (table 6.0 / 11.5 / 15.7 / 21.6 mm against
+// 6.2 / 13.0 / 51.9 / 780 mm, bed 9.7 / 11.3 / 12.8 / 26.1 against 14.6 / 32.9 / 126 / 315 mm;
+// docs/lawn.md). GPS and IMU poses alone, as in the thesis: --no-refine.
 struct LawnCommandOptions {
   LawnInputOptions input;
   LawnJobOptions job;
+
+  LawnCommandOptions() { job.refine_with_level_scans = true; }
 
   template <typename Visitor>
   void visit(Visitor& v) {
@@ -37,7 +43,7 @@ struct LawnArguments {
   std::string input;
   std::string out;
   bool level_only = false;
-  bool refine = false;
+  bool refine = true;
   bool quiet = false;
   ConfigArguments config;
 };
@@ -45,9 +51,63 @@ struct LawnArguments {
 struct ExperimentArguments {
   std::string out;
   int seeds = 0;  // 0: from the options
+  std::size_t threads = 0;
   bool quiet = false;
   ConfigArguments config;
 };
+
+// The map frame: east-north-up at a fixed datum (the configured one, else the one the
+// simulator wrote beside the logs), so that objects keep their coordinates across runs;
+// without one, at the first GPS fix (an empty origin).
+struct MapFrame {
+  std::string name;
+  std::vector<double> origin_lat_lon_alt;
+};
+
+MapFrame choose_map_frame(const std::vector<double>& configured,
+                          const std::optional<std::vector<double>>& scenario_datum) {
+  if (!configured.empty()) return {"enu_configured_datum", configured};
+  if (scenario_datum) return {"enu_scenario_datum", *scenario_datum};
+  std::fprintf(stderr,
+               "laserslam: warning: no datum configured (job.poses.origin_lat_lon_alt) and no "
+               "scenario.yaml in the input: the map frame is east-north-up at the first GPS "
+               "fix\n");
+  return {"enu_first_fix", {}};
+}
+
+void run_lawn(const LawnArguments& arguments, bool refine_given) {
+  LawnCommandOptions options;
+  options = arguments.config.load(options);
+  if (arguments.level_only) options.job.use_tilted_scans = false;
+  if (refine_given) options.job.refine_with_level_scans = arguments.refine;
+  const LawnInput input = read_lawn_input(arguments.input, options.input);
+  const std::optional<LawnScenarioInfo> scenario = read_lawn_scenario(arguments.input);
+  std::optional<std::vector<double>> scenario_datum;
+  if (scenario && scenario->datum) {
+    scenario_datum = {scenario->datum->latitude_deg, scenario->datum->longitude_deg,
+                      scenario->datum->altitude_m};
+  }
+  const MapFrame map_frame = choose_map_frame(options.job.poses.origin_lat_lon_alt, scenario_datum);
+  options.job.poses.origin_lat_lon_alt = map_frame.origin_lat_lon_alt;
+  const std::string& frame = map_frame.name;
+  // Simulator truth is in the world frame, east-north-up at the scenario's datum.
+  const bool truth_comparable =
+      scenario_datum && options.job.poses.origin_lat_lon_alt == *scenario_datum;
+  const OutputDirectory output_directory(arguments.out);
+  ProgressReporter progress("lawn", "scans", !arguments.quiet);
+  LawnJobResult result = run_lawn_job(input, options.job, progress.callback());
+  progress.finish();
+  result.metrics.set("map_frame", frame);
+  if (truth_comparable) add_truth_metrics(result.metrics, result.objects, scenario->objects);
+  write_lawn_outputs(arguments.out, result, options.job);
+  if (!arguments.quiet) {
+    std::size_t low = 0;
+    for (const auto& object : result.objects) low += object.layer == LawnLayer::kLowObject;
+    std::printf("%zu scans at %zu scan points, %zu objects (%zu low) in frame %s, written to %s\n",
+                input.scans.size(), result.stations.size(), result.objects.size(), low,
+                frame.c_str(), arguments.out.c_str());
+  }
+}
 
 void add_lawn_command(CLI::App& app) {
   auto arguments = std::make_shared<LawnArguments>();
@@ -60,56 +120,14 @@ void add_lawn_command(CLI::App& app) {
   command->add_option("--out", arguments->out, "Output folder")->required();
   command->add_flag("--level-only", arguments->level_only,
                     "Level scans only (2D mapping; same as --set job.use_tilted_scans=false)");
-  command->add_flag("--refine", arguments->refine,
-                    "Refine the scan points' GPS poses by matching their level scans "
-                    "(same as --set job.refine_with_level_scans=true)");
+  CLI::Option* refine = command->add_flag(
+      "--refine,!--no-refine", arguments->refine,
+      "Refine the scan points' GPS poses by matching their level scans (the default); "
+      "--no-refine: GPS and IMU poses only, as in the thesis (same as --set "
+      "job.refine_with_level_scans=false)");
   command->add_flag("--quiet", arguments->quiet, "No progress output");
   arguments->config.add_to(*command);
-  command->callback([arguments] {
-    LawnCommandOptions options;
-    options = arguments->config.load(options);
-    if (arguments->level_only) options.job.use_tilted_scans = false;
-    if (arguments->refine) options.job.refine_with_level_scans = true;
-    const LawnInput input = read_lawn_input(arguments->input, options.input);
-    // The map frame: east-north-up at a fixed datum (the configured one, else the one the
-    // simulator wrote beside the logs), so that objects keep their coordinates across runs;
-    // without one, at the first GPS fix.
-    const std::optional<LawnScenarioInfo> scenario = read_lawn_scenario(arguments->input);
-    std::optional<std::vector<double>> scenario_datum;
-    if (scenario && scenario->datum) {
-      scenario_datum = {scenario->datum->latitude_deg, scenario->datum->longitude_deg,
-                        scenario->datum->altitude_m};
-    }
-    std::string frame = "enu_configured_datum";
-    auto& origin = options.job.poses.origin_lat_lon_alt;
-    if (origin.empty() && scenario_datum) {
-      origin = *scenario_datum;
-      frame = "enu_scenario_datum";
-    } else if (origin.empty()) {
-      frame = "enu_first_fix";
-      std::fprintf(stderr,
-                   "laserslam: warning: no datum configured (job.poses.origin_lat_lon_alt) and no "
-                   "scenario.yaml in the input: the map frame is east-north-up at the first GPS "
-                   "fix\n");
-    }
-    // Simulator truth is in the world frame, east-north-up at the scenario's datum.
-    const bool truth_comparable = scenario_datum && origin == *scenario_datum;
-    const OutputDirectory output_directory(arguments->out);
-    ProgressReporter progress("lawn", "scans", !arguments->quiet);
-    LawnJobResult result = run_lawn_job(input, options.job, progress.callback());
-    progress.finish();
-    result.metrics.set("map_frame", frame);
-    if (truth_comparable) add_truth_metrics(result.metrics, result.objects, scenario->objects);
-    write_lawn_outputs(arguments->out, result, options.job);
-    if (!arguments->quiet) {
-      std::size_t low = 0;
-      for (const auto& object : result.objects) low += object.layer == LawnLayer::kLowObject;
-      std::printf(
-          "%zu scans at %zu scan points, %zu objects (%zu low) in frame %s, written to %s\n",
-          input.scans.size(), result.stations.size(), result.objects.size(), low, frame.c_str(),
-          arguments->out.c_str());
-    }
-  });
+  command->callback([arguments, refine] { run_lawn(*arguments, refine->count() > 0); });
 }
 
 void add_experiment_lawn_command(CLI::App& app) {
@@ -119,12 +137,16 @@ void add_experiment_lawn_command(CLI::App& app) {
   command->add_option("--out", arguments->out, "Output folder")->required();
   command->add_option("--seeds", arguments->seeds, "Seeds per setting (default 10)")
       ->check(CLI::Range(1, 1000));
+  CLI::Option* threads =
+      command->add_option("--threads", arguments->threads,
+                          "Worker threads for the runs, 0 = all cores (never changes the result)");
   command->add_flag("--quiet", arguments->quiet, "No progress output");
   arguments->config.add_to(*command);
-  command->callback([arguments] {
+  command->callback([arguments, threads] {
     LawnExperimentOptions options;
     options = arguments->config.load(options);
     if (arguments->seeds > 0) options.seeds = arguments->seeds;
+    if (threads->count() > 0) options.threads = arguments->threads;
     const OutputDirectory output_directory(arguments->out);
     ProgressReporter progress("experiment lawn", "runs", !arguments->quiet);
     const LawnExperimentResult result = run_lawn_experiment(options, progress.callback());

@@ -7,6 +7,7 @@
 #include "laserslam/io/log_source.h"
 #include "laserslam/pipelines/live_frames.h"
 #include "laserslam/pipelines/slam_job.h"
+#include "live_slam.h"
 #include "serve.h"
 
 namespace laserslam::cli {
@@ -23,6 +24,7 @@ struct SlamArguments {
   double range_max_m = 0.0;
   bool quiet = false;
   ConfigArguments config;
+  LiveArguments live;  // --sensor: a live scanner instead of --log
   ServeArguments serve;
 };
 
@@ -54,7 +56,9 @@ void add_slam_command(CLI::App& app) {
       "slam",
       "Particle-filter SLAM from a log: map.pgm/yaml/png, trajectory.tum, corrected.log, "
       "state.lss, neff.csv, metrics.json");
-  command->add_option("--log", arguments->log, "Laser log (CARMEN, plain or .gz)")->required();
+  command->add_option("--log", arguments->log, "Laser log (CARMEN, plain or .gz)");
+  arguments->live.add_to(*command);
+  arguments->serve.add_to(*command);
   command->add_option("--out", arguments->out, "Output folder")->required();
   command->add_option("--resume", arguments->resume,
                       "Continue the map of an earlier run (its output folder, holding state.lss)");
@@ -71,13 +75,17 @@ void add_slam_command(CLI::App& app) {
                     "Count malformed lines and go on instead of stopping");
   command->add_flag("--quiet", arguments->quiet, "No progress output");
   arguments->config.add_to(*command);
-  arguments->serve.add_to(*command);
   command->callback([arguments, particles, threads] {
     SlamJobOptions options = arguments->config.load(SlamJobOptions{});
     if (particles->count() > 0) options.slam.particles = arguments->particles;
     if (threads->count() > 0) options.slam.threads = arguments->threads;
     if (arguments->no_odometry) options.slam.motion_source = MotionSource::kNone;
     options.validate();
+    if (arguments->live.enabled()) {
+      run_live_slam(arguments->live, options, arguments->out, arguments->quiet);
+      return;
+    }
+    if (arguments->log.empty()) throw ConfigError("--log", "required (or --sensor URI)");
     std::optional<SlamState> resume;
     if (!arguments->resume.empty()) {
       resume = read_slam_state(std::filesystem::path(arguments->resume) / "state.lss");
@@ -94,9 +102,10 @@ void add_slam_command(CLI::App& app) {
     };
     open();  // fails early on a missing or unreadable log
     const OutputDirectory output_directory(arguments->out);
-    LiveSession live(arguments->serve, "laserslam slam: " + arguments->log);
+    LiveSession live_page(arguments->serve, "laserslam slam: " + arguments->log);
     ProgressReporter progress("slam", "scans", !arguments->quiet);
-    SlamJobResult result = run_slam_job(open, options, resume, progress.callback(), live.feed());
+    SlamJobResult result =
+        run_slam_job(open, options, resume, progress.callback(), live_page.feed());
     progress.finish();
     result.metrics.set("peak_rss_mib", static_cast<double>(peak_rss_kib()) / 1024.0);
     result.metrics.set("bad_lines", bad_lines->bad_lines);
@@ -105,7 +114,7 @@ void add_slam_command(CLI::App& app) {
                    bad_lines->bad_lines, bad_lines->first_bad_line_errors.front().c_str());
     }
     write_slam_job_outputs(arguments->out, result, options, open);
-    live.finish(final_frame(result.trajectory, result.state.grid, options.map_export));
+    live_page.finish(final_frame(result.trajectory, result.state.grid, options.map_export));
     if (!arguments->quiet) {
       std::printf("%zu scans, %zu updates, %zu resamplings, %.1f s; outputs in %s\n",
                   result.statistics.scans, result.statistics.updates, result.statistics.resamplings,

@@ -1,0 +1,79 @@
+#include "live.h"
+
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+
+#include "cli.h"
+
+namespace laserslam::cli {
+namespace {
+
+// The one piece of process-wide state a signal handler needs.
+std::atomic<bool> stop_requested{false};
+
+void on_stop_signal(int signal_number) {
+  stop_requested = true;
+  std::signal(signal_number, SIG_DFL);  // a second signal ends the process
+}
+
+}  // namespace
+
+const std::atomic<bool>& install_stop_signals() {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  std::signal(SIGPIPE, SIG_IGN);
+  return stop_requested;
+}
+
+LiveConsole::LiveConsole(bool progress) : progress_(progress && isatty(STDERR_FILENO) != 0) {}
+
+LiveConsole::~LiveConsole() { finish(); }
+
+void LiveConsole::clear_line() {
+  if (drawn_) std::fputs("\r\033[K", stderr);
+  drawn_ = false;
+}
+
+void LiveConsole::status(const std::string& text) {
+  if (!progress_) return;
+  const double now = monotonic_seconds();
+  if (last_status_s_ >= 0.0 && now - last_status_s_ < 0.2) return;
+  last_status_s_ = now;
+  clear_line();
+  std::fputs(("\r" + text).c_str(), stderr);
+  drawn_ = true;
+}
+
+void LiveConsole::event(const DeviceEvent& event) {
+  std::size_t suppressed = 0;
+  if (event.kind == DeviceEvent::Kind::kWarning) {
+    std::string key;
+    for (const char c : event.message) {
+      if (c < '0' || c > '9') key += c;
+    }
+    Repeats& repeats = warnings_[key];
+    const double now = monotonic_seconds();
+    if (repeats.last_s >= 0.0 && now - repeats.last_s < 1.0) {
+      ++repeats.suppressed;
+      return;
+    }
+    repeats.last_s = now;
+    suppressed = repeats.suppressed;
+    repeats.suppressed = 0;
+  }
+  clear_line();
+  const char* level = event.kind == DeviceEvent::Kind::kConnected ? "note" : "warning";
+  if (event.kind == DeviceEvent::Kind::kGaveUp) level = "error";
+  std::fprintf(stderr, "laserslam: %s: %s", level, event.message.c_str());
+  if (suppressed > 0) std::fprintf(stderr, " (and %zu like it before)", suppressed);
+  std::fputs("\n", stderr);
+}
+
+void LiveConsole::finish() {
+  if (drawn_) std::fputs("\n", stderr);
+  drawn_ = false;
+}
+
+}  // namespace laserslam::cli
