@@ -45,7 +45,7 @@ void serve_file(const std::filesystem::path& root, const httplib::Request& reque
   }
   std::ostringstream contents;
   contents << in.rdbuf();
-  response.set_content(contents.str(), content_type_for(file).c_str());
+  response.set_content(contents.str(), content_type_for(file));
 }
 
 }  // namespace
