@@ -34,6 +34,8 @@ laserslam_fuzz_target(lawn_input SOURCES targets/lawn_input.cc ${pipelines}/lawn
 laserslam_fuzz_target(slam_state SOURCES targets/slam_state.cc ${pipelines}/slam_state.cc
                       DEPS laserslam_grid)
 laserslam_fuzz_target(device_telegrams SOURCES targets/device_telegrams.cc DEPS laserslam_devices)
+laserslam_fuzz_target(report_page SOURCES targets/report_page.cc DEPS laserslam_report)
+laserslam_fuzz_target(request_path SOURCES targets/request_path.cc DEPS laserslam_web)
 
 # The list scripts/fuzz runs.
 get_property(targets GLOBAL PROPERTY LASERSLAM_FUZZ_TARGETS)

@@ -91,6 +91,58 @@ const cursorDrawn = await page.evaluate(async () => {
 });
 check(cursorDrawn === 1, 'a time on the time line puts the cursor on the map');
 
+// Loop closures as the back end hands them over (events of kind loop_closure, docs/report.md):
+// two accepted, one down-weighted, added to this run's data. Each kind is its own layer, drawn
+// with one line per closure, and ticks the time line in its colour.
+const reportHtml = readFileSync(join(out, 'report.html'), 'utf8');
+const dataOpen = '<script type="application/json" id="laserslam-data">';
+const dataBegin = reportHtml.indexOf(dataOpen) + dataOpen.length;
+const dataEnd = reportHtml.indexOf('</script>', dataBegin);
+const data = JSON.parse(reportHtml.slice(dataBegin, dataEnd));
+const estimate = data.runs[0].trajectories[0];
+const closureAt = (i, j, accepted) => ({ kind: 'loop_closure', t: estimate.t[i], pose: [estimate.x[i], estimate.y[i], estimate.theta[i]],
+  matched: [estimate.x[j], estimate.y[j], estimate.theta[j]], label: accepted ? 'accepted' : 'down-weighted', weight: accepted ? 1 : 0.05, accepted });
+const n = estimate.t.length;
+data.runs[0].events.push(closureAt(n - 1, 5, true), closureAt(n - 20, 30, true), closureAt(Math.floor(n / 2), 10, false));
+const withClosures = join(out, 'report-loop-closures.html');
+writeFileSync(withClosures, reportHtml.slice(0, dataBegin) + JSON.stringify(data).replaceAll('<', '\\u003c') + reportHtml.slice(dataEnd));
+const closurePage = await openPage(browser, viewport);
+await closurePage.page.goto(pathToFileURL(withClosures).href);
+await closurePage.page.evaluate(() => window.laserslamReport.ready);
+const closuresDrawn = await closurePage.page.evaluate(() => {
+  const { drawn } = window.laserslamReport.panels[0].view;
+  return [drawn['loop closures'], drawn['loop closures (down-weighted)']];
+});
+check(closuresDrawn[0] === 2 && closuresDrawn[1] === 1, `loop closures drawn: ${closuresDrawn[0]} accepted (of 2), ${closuresDrawn[1]} down-weighted (of 1)`);
+const timelineColours = await closurePage.page.evaluate(() => {
+  const canvas = document.querySelector('.chart.timeline canvas');
+  const pixels = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+  // Exactly the closures' colours (#c00, #f08c00): the N_eff line is another red (#d01e1e).
+  let red = 0;
+  let orange = 0;
+  for (let i = 0; i < pixels.length; i += 4) {
+    if (pixels[i + 3] !== 255 || pixels[i + 2] !== 0) continue;
+    if (pixels[i] === 204 && pixels[i + 1] === 0) red += 1;
+    if (pixels[i] === 240 && pixels[i + 1] === 140) orange += 1;
+  }
+  return { red, orange, height: canvas.height };
+});
+// Each tick is 2 px wide over most of the chart's height (the N_eff line crosses some pixels).
+const tickPixels = (count) => count * 2 * 0.5 * (timelineColours.height - 48);
+check(timelineColours.red > tickPixels(2) && timelineColours.orange > tickPixels(1),
+  `the time line ticks accepted (${timelineColours.red} red px) and down-weighted (${timelineColours.orange} orange px) closures`);
+const closureOverlay = async () => closurePage.page.evaluate(() => {
+  const canvas = window.laserslamReport.panels[0].view.overlayCanvas;
+  const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+  let h = 0;
+  for (let i = 0; i < data.length; i += 1) h = (h * 31 + data[i]) >>> 0;
+  return h;
+});
+const withDownWeighted = await closureOverlay();
+await closurePage.page.click('label[data-layer="loop closures (down-weighted)"] input');
+check((await closureOverlay()) !== withDownWeighted, 'hiding the down-weighted loop closures changes the overlay pixels');
+check(closurePage.errors.length === 0, 'the page with loop closures loads without console errors ' + JSON.stringify(closurePage.errors));
+
 if (screenshot) {
   await page.setViewportSize({ width: 1400, height: 1100 });
   await page.evaluate(() => window.laserslamReport.panels[0].view.fit());

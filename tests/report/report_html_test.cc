@@ -19,7 +19,8 @@ RunReport small_run() {
   run.trajectories.push_back({"estimate", TrajectoryRole::kEstimate, poses});
   run.metrics.set("ate_rmse_m", 0.25);
   run.metrics.set("scans", 5);
-  run.events.push_back({"loop_closure", 3.0, Pose2(1, 2, 0), Pose2(1.1, 2, 0), "node 3"});
+  run.events.push_back(
+      {"loop_closure", 3.0, Pose2(1, 2, 0), Pose2(1.1, 2, 0), "node 3", 0.9, true});
   return run;
 }
 

@@ -77,8 +77,16 @@ RunReport slam_run_report(const SlamJobResult& result, const SlamJobOptions& opt
                       {"filter (best particle)", TrajectoryRole::kOther, result.filter_trajectory},
                       {"odometry", TrajectoryRole::kOdometry, result.odometry}};
   run.metrics = result.metrics;
-  run.series.push_back(neff_timeline(result.statistics));
+  // The graph method has no filter, hence no N_eff: its time line shows the closures alone.
+  if (result.statistics.neff.empty() && !result.loop_closure_marks.empty()) {
+    run.series.push_back(loop_closure_timeline(result.loop_closure_marks));
+  } else {
+    run.series.push_back(neff_timeline(result.statistics));
+  }
   run.events = resampling_events(result.statistics);
+  for (ReportEvent& closure : loop_closure_events(result.loop_closure_marks)) {
+    run.events.push_back(std::move(closure));
+  }
   return run;
 }
 

@@ -19,7 +19,8 @@ std::string log_frame(const std::string& kind, const Trajectory& trajectory) {
 
 ReportSeries neff_timeline(const RbpfStatistics& statistics) {
   ReportSeries series;
-  series.title = "effective sample size (resamplings grey, loop closures red)";
+  series.title =
+      "effective sample size (resamplings grey, loop closures red, down-weighted ones orange)";
   series.x_label = "time (s)";
   series.y_label = "N_eff (particles)";
   series.timeline = true;
@@ -35,9 +36,37 @@ ReportSeries neff_timeline(const RbpfStatistics& statistics) {
 std::vector<ReportEvent> resampling_events(const RbpfStatistics& statistics) {
   std::vector<ReportEvent> events;
   for (const NeffSample& sample : statistics.neff) {
-    if (sample.resampled) events.push_back({"resampling", sample.timestamp_s, {}, {}, ""});
+    if (sample.resampled)
+      events.push_back({"resampling", sample.timestamp_s, {}, {}, "", {}, true});
   }
   return events;
+}
+
+std::vector<ReportEvent> loop_closure_events(const std::vector<LoopClosureMark>& closures) {
+  std::vector<ReportEvent> events;
+  for (const LoopClosureMark& closure : closures) {
+    const std::string status = closure.accepted() ? "accepted" : "down-weighted";
+    events.push_back({"loop_closure", closure.timestamp_s, closure.node_pose, closure.matched_pose,
+                      status + ", weight " + format_fixed(closure.weight, 2) + ", score " +
+                          format_fixed(closure.score, 2),
+                      closure.weight, closure.accepted()});
+  }
+  return events;
+}
+
+ReportSeries loop_closure_timeline(const std::vector<LoopClosureMark>& closures) {
+  ReportSeries series;
+  series.title = "loop closures (accepted red, down-weighted orange): match score";
+  series.x_label = "time (s)";
+  series.y_label = "score";
+  series.timeline = true;
+  ReportLine line{"score", {}, {}};
+  for (const LoopClosureMark& closure : closures) {
+    line.x.push_back(closure.timestamp_s);
+    line.y.push_back(closure.score);
+  }
+  series.lines.push_back(std::move(line));
+  return series;
 }
 
 ReportSeries position_error_series(const std::vector<ReportTrajectory>& trajectories,

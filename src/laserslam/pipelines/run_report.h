@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "laserslam/grid/map_export.h"
+#include "laserslam/pipelines/loop_closure_mark.h"
 #include "laserslam/report/report_data.h"
 #include "laserslam/slam/rbpf.h"
 
@@ -21,6 +22,13 @@ std::string log_frame(const std::string& kind, const Trajectory& trajectory);
 // The effective sample size per update as the time line, and every resampling as an event.
 ReportSeries neff_timeline(const RbpfStatistics& statistics);
 std::vector<ReportEvent> resampling_events(const RbpfStatistics& statistics);
+
+// Every loop closure as an event of kind "loop_closure" (node pose, matched pose, weight,
+// accepted or down-weighted).
+std::vector<ReportEvent> loop_closure_events(const std::vector<LoopClosureMark>& closures);
+// A time line for a run without a filter (no N_eff): the loop closures over time, one line of
+// the closures' match scores.
+ReportSeries loop_closure_timeline(const std::vector<LoopClosureMark>& closures);
 
 // Position error of each trajectory against `truth` over time (poses matched by time stamp,
 // within 1 ms); a trajectory with no matched pose is left out.

@@ -7,6 +7,7 @@
 #include "laserslam/common/progress.h"
 #include "laserslam/grid/map_export.h"
 #include "laserslam/io/metrics.h"
+#include "laserslam/pipelines/loop_closure_mark.h"
 #include "laserslam/pipelines/scan_stream.h"
 #include "laserslam/pipelines/slam_refinement.h"
 #include "laserslam/pipelines/slam_state.h"
@@ -41,6 +42,7 @@ struct SlamJobResult {
   Trajectory odometry;           // the odometry of this run's scans, as read
   SlamState state;               // what --resume continues from (map, pose, trajectory)
   RbpfStatistics statistics;
+  std::vector<LoopClosureMark> loop_closure_marks;  // the back end's, for report.html
   Metrics metrics;
 };
 

@@ -92,6 +92,10 @@ struct ReportEvent {
   std::optional<Pose2> pose;
   std::optional<Pose2> matched_pose;
   std::string label;
+  // Loop closures: the weight the back end's robust loss left on the constraint, and whether
+  // it counts as accepted (false: down-weighted; the page draws those apart).
+  std::optional<double> weight;
+  bool accepted = true;
 };
 
 struct RunReport {

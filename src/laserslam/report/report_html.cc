@@ -84,12 +84,21 @@ std::vector<nlohmann::json> read_report_runs(const std::filesystem::path& html) 
   if (end == std::string::npos) {
     throw InputError(html.string(), 0, "report", "not a laserslam report (no data block)");
   }
+  std::vector<nlohmann::json> runs;
   try {
     const nlohmann::json data = nlohmann::json::parse(text.substr(begin, end - begin));
-    return data.at("runs").get<std::vector<nlohmann::json>>();
+    runs = data.at("runs").get<std::vector<nlohmann::json>>();
   } catch (const nlohmann::json::exception& error) {
     throw InputError(html.string(), 0, "report data", error.what());
   }
+  // `laserslam report` renames and regroups runs: each must be an object with a title.
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (!runs[i].is_object() || !runs[i].contains("title") || !runs[i]["title"].is_string()) {
+      throw InputError(html.string(), 0, "runs[" + std::to_string(i) + "]",
+                       "not a run (an object with a title)");
+    }
+  }
+  return runs;
 }
 
 }  // namespace laserslam

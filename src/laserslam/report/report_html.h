@@ -21,8 +21,8 @@ std::string html_escape(const std::string& text);
 // Writes `directory/report.html` (atomically) for one run.
 void write_report_html(const std::filesystem::path& directory, const RunReport& run);
 
-// The runs a report page holds (for `laserslam report DIR1 DIR2 ...`). Throws InputError naming
-// the file when it is not a laserslam report.
+// The runs a report page holds (for `laserslam report DIR1 DIR2 ...`): objects, each with a
+// string "title". Throws InputError naming the file when it is not a laserslam report.
 std::vector<nlohmann::json> read_report_runs(const std::filesystem::path& html);
 
 }  // namespace laserslam

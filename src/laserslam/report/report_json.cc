@@ -119,7 +119,9 @@ nlohmann::json event_json(const ReportEvent& event) {
           {"t", rounded(event.timestamp_s, 6)},
           {"pose", pose_json(event.pose)},
           {"matched", pose_json(event.matched_pose)},
-          {"label", event.label}};
+          {"label", event.label},
+          {"weight", event.weight ? nlohmann::json(rounded(*event.weight, 4)) : nullptr},
+          {"accepted", event.accepted}};
 }
 
 nlohmann::json image_json(const std::pair<std::string, RgbImage>& image) {

@@ -410,17 +410,24 @@
     };
   }
 
-  function loopClosureLayer(events, color) {
-    const closures = events.filter((e) => e.pose && e.matched);
+  // Loop closures: a line from the node's pose to the pose its match implies. Accepted ones and
+  // those the back end's robust loss down-weighted (accepted: false) are separate layers.
+  const CLOSURE_COLORS = { accepted: '#c00', down: '#f08c00' };
+  const closureColor = (e) => (e.accepted === false ? CLOSURE_COLORS.down : CLOSURE_COLORS.accepted);
+
+  function loopClosureLayer(events, accepted) {
+    const closures = events.filter((e) => e.kind === 'loop_closure' && e.pose && e.matched && (e.accepted !== false) === accepted);
     if (!closures.length) return null;
+    const color = accepted ? CLOSURE_COLORS.accepted : CLOSURE_COLORS.down;
     return {
-      name: 'loop closures',
+      name: accepted ? 'loop closures' : 'loop closures (down-weighted)',
       color,
       visible: true,
       draw(ctx, view) {
         ctx.strokeStyle = color;
         ctx.fillStyle = color;
         ctx.lineWidth = 1.5 * view.ratio;
+        ctx.setLineDash(accepted ? [] : [4 * view.ratio, 3 * view.ratio]);
         for (const e of closures) {
           const a = [view.toScreenX(e.pose[0]), view.toScreenY(e.pose[1])];
           const b = [view.toScreenX(e.matched[0]), view.toScreenY(e.matched[1])];
@@ -433,6 +440,7 @@
           ctx.arc(b[0], b[1], 3 * view.ratio, 0, 2 * Math.PI);
           ctx.fill();
         }
+        ctx.setLineDash([]);
         return closures.length;
       },
       nearest(sx, sy, view) {
@@ -441,7 +449,10 @@
           const d = Math.hypot(view.toScreenX(e.pose[0]) - sx, view.toScreenY(e.pose[1]) - sy);
           if (!best || d < best.distance) best = { distance: d, e };
         }
-        return best && { distance: best.distance, lines: ['loop closure at t ' + best.e.t.toFixed(2) + ' s' + (best.e.label ? ': ' + best.e.label : '')] };
+        if (!best) return null;
+        const e = best.e;
+        const shift = Math.hypot(e.matched[0] - e.pose[0], e.matched[1] - e.pose[1]);
+        return { distance: best.distance, lines: ['loop closure at t ' + e.t.toFixed(2) + ' s' + (e.label ? ': ' + e.label : ''), 'node to match: ' + shift.toFixed(3) + ' m'] };
       },
     };
   }
@@ -534,12 +545,17 @@
       ctx.fillText(series.y_label, 0, 0);
       ctx.restore();
       for (const e of state.events) {
-        ctx.strokeStyle = e.kind === 'loop_closure' ? '#c00' : 'rgba(0, 0, 0, 0.18)';
+        // Loop closures: full height, two pixels wide on whole pixels (crisp, in their colour).
+        const closure = e.kind === 'loop_closure';
+        const x = closure ? Math.round(g.px(e.t)) : g.px(e.t);
+        ctx.strokeStyle = closure ? closureColor(e) : 'rgba(0, 0, 0, 0.18)';
+        ctx.lineWidth = (closure ? 2 : 1) * g.ratio;
         ctx.beginPath();
-        ctx.moveTo(g.px(e.t), g.py(y0));
-        ctx.lineTo(g.px(e.t), g.py(e.kind === 'loop_closure' ? y1 : y0 + 0.15 * (y1 - y0)));
+        ctx.moveTo(x, g.py(y0));
+        ctx.lineTo(x, g.py(closure ? y1 : y0 + 0.15 * (y1 - y0)));
         ctx.stroke();
       }
+      ctx.lineWidth = g.ratio;
       lines.forEach((line, index) => {
         ctx.strokeStyle = line.color;
         ctx.fillStyle = line.color;
@@ -671,11 +687,12 @@
         view.layers.push(layer);
         layerToggle(toggles, view, layer, layer.name, set.color);
       }
-      const closures = loopClosureLayer(run.events, '#c00');
-      if (closures) {
+      for (const accepted of [true, false]) {
+        const closures = loopClosureLayer(run.events, accepted);
+        if (!closures) continue;
         closures.name = prefix + closures.name;
         view.layers.push(closures);
-        layerToggle(toggles, view, closures, closures.name, '#c00');
+        layerToggle(toggles, view, closures, closures.name, closures.color);
       }
     }
     if (cursorTrajectory) {
