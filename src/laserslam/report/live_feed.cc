@@ -27,6 +27,7 @@ void LiveFeed::hand_over(LiveFrame frame) {
 
 void LiveFeed::offer(LiveFrame frame) {
   last_offer_ = std::chrono::steady_clock::now();
+  ++offered_;
   std::unique_lock lock(mutex_, std::try_to_lock);
   if (!lock.owns_lock()) return;  // the server is taking a frame: try again next time
   hand_over(std::move(frame));

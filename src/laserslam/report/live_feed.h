@@ -32,7 +32,7 @@ struct LiveFrame {
 // The hand-over from the estimator's thread to the server's: the estimator offers a frame at
 // most every `min_period_s` and never waits for the server (a frame the server is still busy
 // with is simply superseded by the next), so a page watching cannot slow the estimator beyond
-// building the frame (measured in bench/serve_overhead_benchmark.cc).
+// building the frame (measured by bench/serve_overhead_runner.cc).
 class LiveFeed {
  public:
   explicit LiveFeed(double min_period_s = 0.1);
@@ -45,6 +45,8 @@ class LiveFeed {
   void offer(LiveFrame frame);
   // The job's last frame (waits for the server's lock: the run is over).
   void finish(LiveFrame frame);
+  // Frames offered so far (handed over or superseded): what the estimator paid for.
+  std::size_t offered() const { return offered_; }
 
   // Server side: the newest frame once one is there (poses of superseded frames merged in), or
   // nullopt after `timeout`.
@@ -57,6 +59,7 @@ class LiveFeed {
   double min_period_s_;
   std::chrono::steady_clock::time_point last_offer_;
   std::vector<StampedPose2> recorded_;  // estimator's thread only
+  std::size_t offered_ = 0;             // estimator's thread only
 
   mutable std::mutex mutex_;
   std::condition_variable ready_;
