@@ -39,6 +39,26 @@ MapRaster raster_with_paths(const HeadSlamResult& result, const MapExportOptions
   return raster;
 }
 
+// position_error.png: the estimate's and the odometry's distance from the truth over time.
+void write_position_error_png(const std::filesystem::path& path, const HeadSlamResult& result) {
+  ChartSeries estimate{"SLAM estimate", kEstimateColor, {}, {}};
+  ChartSeries odometry{"odometry", kOdometryColor, {}, {}};
+  const double t0 = result.truth.front().timestamp_s;
+  for (std::size_t i = 0; i < result.truth.size(); ++i) {
+    const Eigen::Vector2d truth = result.truth[i].pose.translation();
+    estimate.x.push_back(result.truth[i].timestamp_s - t0);
+    estimate.y.push_back((result.trajectory[i].pose.translation() - truth).norm());
+    odometry.x.push_back(result.truth[i].timestamp_s - t0);
+    odometry.y.push_back((result.odometry[i].pose.translation() - truth).norm());
+  }
+  ChartOptions chart;
+  chart.title = "Position error against the truth";
+  chart.x_label = "time (s)";
+  chart.y_label = "error (m)";
+  chart.min_y_max = 0.1;
+  write_png(path, line_chart({odometry, estimate}, chart));
+}
+
 }  // namespace
 
 RgbImage headslam_map_image(const HeadSlamResult& result, const HeadSlamOptions& options,
@@ -101,22 +121,7 @@ void write_headslam_outputs(const std::filesystem::path& directory, const HeadSl
   write_tum(directory / "odometry.tum", result.odometry);
   if (!result.truth.empty()) {
     write_tum(directory / "truth.tum", result.truth);
-    ChartSeries estimate{"SLAM estimate", kEstimateColor, {}, {}};
-    ChartSeries odometry{"odometry", kOdometryColor, {}, {}};
-    const double t0 = result.truth.front().timestamp_s;
-    for (std::size_t i = 0; i < result.truth.size(); ++i) {
-      const Eigen::Vector2d truth = result.truth[i].pose.translation();
-      estimate.x.push_back(result.truth[i].timestamp_s - t0);
-      estimate.y.push_back((result.trajectory[i].pose.translation() - truth).norm());
-      odometry.x.push_back(result.truth[i].timestamp_s - t0);
-      odometry.y.push_back((result.odometry[i].pose.translation() - truth).norm());
-    }
-    ChartOptions chart;
-    chart.title = "Position error against the truth";
-    chart.x_label = "time (s)";
-    chart.y_label = "error (m)";
-    chart.min_y_max = 0.1;
-    write_png(directory / "position_error.png", line_chart({odometry, estimate}, chart));
+    write_position_error_png(directory / "position_error.png", result);
   }
   if (markers) {
     AtomicFile csv(directory / "markers.csv");
