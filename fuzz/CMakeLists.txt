@@ -44,6 +44,8 @@ target_link_libraries(laserslam_fuzz_mcap_rebuild PUBLIC laserslam_io nlohmann_j
 laserslam_fuzz_target(mcap SOURCES targets/mcap.cc DEPS laserslam_fuzz_mcap_rebuild)
 laserslam_fuzz_target(cdr SOURCES targets/cdr.cc DEPS laserslam_io)
 laserslam_fuzz_target(rosbag2_metadata SOURCES targets/rosbag2_metadata.cc DEPS laserslam_io)
+laserslam_fuzz_target(report_page SOURCES targets/report_page.cc DEPS laserslam_report)
+laserslam_fuzz_target(request_path SOURCES targets/request_path.cc DEPS laserslam_web)
 
 # The list scripts/fuzz runs.
 get_property(targets GLOBAL PROPERTY LASERSLAM_FUZZ_TARGETS)

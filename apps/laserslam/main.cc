@@ -40,6 +40,8 @@ int main(int argc, char** argv) {
   add_navigate_command(app);
   add_record_command(app);
   add_lawn_commands(app);
+  add_report_command(app);
+  add_view_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

@@ -9,6 +9,8 @@
 #include "laserslam/pipelines/headslam_outputs.h"
 #include "laserslam/pipelines/headslam_presets.h"
 #include "laserslam/pipelines/run_recording.h"
+#include "laserslam/pipelines/live_frames.h"
+#include "serve.h"
 
 namespace laserslam::cli {
 namespace {
@@ -24,6 +26,7 @@ struct HeadSlamArguments {
   bool quiet = false;
   ConfigArguments config;
   LogTopicArguments topics;
+  ServeArguments serve;
 };
 
 }  // namespace
@@ -54,6 +57,7 @@ void add_headslam_command(CLI::App& app) {
       "--threads", arguments->threads, "Worker threads, 0 = all cores (never changes the result)");
   command->add_flag("--quiet", arguments->quiet, "No progress output");
   arguments->config.add_to(*command);
+  arguments->serve.add_to(*command);
   command->callback([arguments, particles, threads] {
     HeadSlamOptions options = arguments->config.load(headslam_preset(arguments->preset));
     if (particles->count() > 0) options.slam.particles = arguments->particles;
@@ -64,8 +68,10 @@ void add_headslam_command(CLI::App& app) {
     std::vector<ReferenceMarker> markers;
     if (!arguments->markers.empty()) markers = read_markers(arguments->markers);
     const OutputDirectory output_directory(arguments->out);
+    LiveSession live(arguments->serve, "laserslam headslam: " + arguments->log);
     ProgressReporter progress("headslam", "scans", !arguments->quiet);
-    HeadSlamResult result = run_headslam({laser.get(), imu.get()}, options, progress.callback());
+    HeadSlamResult result =
+        run_headslam({laser.get(), imu.get()}, options, progress.callback(), live.feed());
     progress.finish();
     std::optional<MarkerErrorReport> report;
     if (!arguments->markers.empty()) {
@@ -85,6 +91,7 @@ void add_headslam_command(CLI::App& app) {
         std::filesystem::path(arguments->out) / "run.mcap", logs,
         {result.trajectory, TrajectoryFrame::kBase, result.grid, options.map_export, std::nullopt},
         options.run_mcap);
+    live.finish(final_frame(result.trajectory, result.grid, options.map_export));
     if (!arguments->quiet) {
       std::printf("%zu scans, %zu updates, %zu steps, %.1f s", result.statistics.scans,
                   result.statistics.updates, result.steps.size(),

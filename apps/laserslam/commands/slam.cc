@@ -6,8 +6,10 @@
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/log_source.h"
 #include "laserslam/pipelines/run_recording.h"
+#include "laserslam/pipelines/live_frames.h"
 #include "laserslam/pipelines/slam_job.h"
 #include "live_slam.h"
+#include "serve.h"
 
 namespace laserslam::cli {
 namespace {
@@ -25,6 +27,7 @@ struct SlamArguments {
   ConfigArguments config;
   LogTopicArguments topics;
   LiveArguments live;  // --sensor: a live scanner instead of --log
+  ServeArguments serve;
 };
 
 // Passes a source through and keeps its CARMEN statistics (bad lines) when it is done.
@@ -58,6 +61,7 @@ void add_slam_command(CLI::App& app) {
   command->add_option("--log", arguments->log, log_help("Laser log"));
   arguments->topics.add_to(*command);
   arguments->live.add_to(*command);
+  arguments->serve.add_to(*command);
   command->add_option("--out", arguments->out, "Output folder")->required();
   command->add_option("--resume", arguments->resume,
                       "Continue the map of an earlier run (its output folder, holding state.lss)");
@@ -101,8 +105,10 @@ void add_slam_command(CLI::App& app) {
     };
     open();  // fails early on a missing or unreadable log
     const OutputDirectory output_directory(arguments->out);
+    LiveSession live_page(arguments->serve, "laserslam slam: " + arguments->log);
     ProgressReporter progress("slam", "scans", !arguments->quiet);
-    SlamJobResult result = run_slam_job(open, options, resume, progress.callback());
+    SlamJobResult result =
+        run_slam_job(open, options, resume, progress.callback(), live_page.feed());
     progress.finish();
     result.metrics.set("peak_rss_mib", static_cast<double>(peak_rss_kib()) / 1024.0);
     result.metrics.set("bad_lines", bad_lines->bad_lines);
@@ -117,6 +123,7 @@ void add_slam_command(CLI::App& app) {
          KnownPoseMapperOptions{options.slam.grid, options.slam.range_data,
                                 options.slam.sensor_model}},
         options.run_mcap);
+    live_page.finish(final_frame(result.trajectory, result.state.grid, options.map_export));
     if (!arguments->quiet) {
       std::printf("%zu scans, %zu updates, %zu resamplings, %.1f s; outputs in %s\n",
                   result.statistics.scans, result.statistics.updates, result.statistics.resamplings,

@@ -8,6 +8,8 @@
 #include "laserslam/io/map_yaml.h"
 #include "laserslam/io/number_format.h"
 #include "laserslam/io/tum_file.h"
+#include "laserslam/pipelines/job_reports.h"
+#include "laserslam/report/report_html.h"
 
 namespace laserslam {
 namespace {
@@ -35,6 +37,26 @@ MapRaster raster_with_paths(const HeadSlamResult& result, const MapExportOptions
   raster.width = high.x - low.x + 1;
   raster.height = high.y - low.y + 1;
   return raster;
+}
+
+// position_error.png: the estimate's and the odometry's distance from the truth over time.
+void write_position_error_png(const std::filesystem::path& path, const HeadSlamResult& result) {
+  ChartSeries estimate{"SLAM estimate", kEstimateColor, {}, {}};
+  ChartSeries odometry{"odometry", kOdometryColor, {}, {}};
+  const double t0 = result.truth.front().timestamp_s;
+  for (std::size_t i = 0; i < result.truth.size(); ++i) {
+    const Eigen::Vector2d truth = result.truth[i].pose.translation();
+    estimate.x.push_back(result.truth[i].timestamp_s - t0);
+    estimate.y.push_back((result.trajectory[i].pose.translation() - truth).norm());
+    odometry.x.push_back(result.truth[i].timestamp_s - t0);
+    odometry.y.push_back((result.odometry[i].pose.translation() - truth).norm());
+  }
+  ChartOptions chart;
+  chart.title = "Position error against the truth";
+  chart.x_label = "time (s)";
+  chart.y_label = "error (m)";
+  chart.min_y_max = 0.1;
+  write_png(path, line_chart({odometry, estimate}, chart));
 }
 
 }  // namespace
@@ -99,22 +121,7 @@ void write_headslam_outputs(const std::filesystem::path& directory, const HeadSl
   write_tum(directory / "odometry.tum", result.odometry);
   if (!result.truth.empty()) {
     write_tum(directory / "truth.tum", result.truth);
-    ChartSeries estimate{"SLAM estimate", kEstimateColor, {}, {}};
-    ChartSeries odometry{"odometry", kOdometryColor, {}, {}};
-    const double t0 = result.truth.front().timestamp_s;
-    for (std::size_t i = 0; i < result.truth.size(); ++i) {
-      const Eigen::Vector2d truth = result.truth[i].pose.translation();
-      estimate.x.push_back(result.truth[i].timestamp_s - t0);
-      estimate.y.push_back((result.trajectory[i].pose.translation() - truth).norm());
-      odometry.x.push_back(result.truth[i].timestamp_s - t0);
-      odometry.y.push_back((result.odometry[i].pose.translation() - truth).norm());
-    }
-    ChartOptions chart;
-    chart.title = "Position error against the truth";
-    chart.x_label = "time (s)";
-    chart.y_label = "error (m)";
-    chart.min_y_max = 0.1;
-    write_png(directory / "position_error.png", line_chart({odometry, estimate}, chart));
+    write_position_error_png(directory / "position_error.png", result);
   }
   if (markers) {
     AtomicFile csv(directory / "markers.csv");
@@ -140,6 +147,7 @@ void write_headslam_outputs(const std::filesystem::path& directory, const HeadSl
     chart.min_y_max = 0.1;
     write_png(directory / "marker_errors.png", bar_chart(names, {errors}, chart));
   }
+  write_report_html(directory, headslam_run_report(result, options, markers));
   result.metrics.write(directory);
 }
 

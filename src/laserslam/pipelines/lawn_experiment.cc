@@ -13,8 +13,10 @@
 #include "laserslam/io/image_file.h"
 #include "laserslam/io/number_format.h"
 #include "laserslam/perception/lawn_map_output.h"
+#include "laserslam/pipelines/job_reports.h"
 #include "laserslam/pipelines/lawn_truth.h"
 #include "laserslam/pipelines/parallel_runs.h"
+#include "laserslam/report/report_html.h"
 #include "laserslam/sim/scenarios.h"
 #include "laserslam/sim/simulation.h"
 
@@ -515,6 +517,9 @@ void write_lawn_experiment(const std::filesystem::path& directory,
                            const LawnExperimentResult& result) {
   for (const auto& [name, image] : result.images) write_png(directory / name, image);
   write_file_atomically(directory / "report.md", result.report_markdown);
+  write_report_html(directory, experiment_run_report("experiment lawn", result.metrics,
+                                                     {result.images.begin(), result.images.end()},
+                                                     result.report_markdown));
   result.metrics.write(directory);
 }
 

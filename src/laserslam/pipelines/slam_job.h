@@ -8,6 +8,7 @@
 #include "laserslam/grid/map_export.h"
 #include "laserslam/io/metrics.h"
 #include "laserslam/pipelines/run_recording.h"
+#include "laserslam/pipelines/loop_closure_mark.h"
 #include "laserslam/pipelines/scan_stream.h"
 #include "laserslam/pipelines/slam_refinement.h"
 #include "laserslam/pipelines/slam_state.h"
@@ -15,6 +16,8 @@
 #include "laserslam/slam/rbpf.h"
 
 namespace laserslam {
+
+class LiveFeed;  // report/live_feed.h: a live page's feed (--serve), after every scan
 
 struct SlamJobOptions {
   RbpfOptions slam;
@@ -42,6 +45,7 @@ struct SlamJobResult {
   Trajectory odometry;           // the odometry of this run's scans, as read
   SlamState state;               // what --resume continues from (map, pose, trajectory)
   RbpfStatistics statistics;
+  std::vector<LoopClosureMark> loop_closure_marks;  // the back end's, for report.html
   Metrics metrics;
 };
 
@@ -51,7 +55,7 @@ struct SlamJobResult {
 // odometry mode, or the state does not fit the options.
 SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& options,
                            const std::optional<SlamState>& resume = std::nullopt,
-                           const ProgressCallback& progress = {});
+                           const ProgressCallback& progress = {}, LiveFeed* live = nullptr);
 
 // map.pgm/yaml/png, trajectory.tum, filter_trajectory.tum, neff.csv, state.lss, metrics.json
 // and, when `open` is given, corrected.log (CARMEN, the log with its scans at the corrected
