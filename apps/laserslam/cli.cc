@@ -22,13 +22,37 @@ void LogTopicArguments::add_to(CLI::App& command) {
                      "Bag topic of the nav_msgs/Odometry to read (default: the only one, else tf)");
   command.add_option("--imu-topic", imu_topic,
                      "Bag topic of the sensor_msgs/Imu to read (default: the only one)");
+  command.add_option("--gps-topic", gps_topic,
+                     "Bag topic of the sensor_msgs/NavSatFix to read (default: the only one)");
+  command.add_option("--odom-frame", odom_frame,
+                     "tf frame of the odometry origin, for odometry from tf (default: odom)");
+  command.add_option("--base-frame", base_frame,
+                     "tf frame of the robot base the laser is mounted on (default: base_link)");
 }
 
 void LogTopicArguments::apply(LogSourceOptions& options) const {
   if (!scan_topic.empty()) options.scan_topic = scan_topic;
   if (!odom_topic.empty()) options.odom_topic = odom_topic;
   if (!imu_topic.empty()) options.imu_topic = imu_topic;
+  if (!gps_topic.empty()) options.gps_topic = gps_topic;
+  if (!odom_frame.empty()) options.bag.odom_frame = odom_frame;
+  if (!base_frame.empty()) options.bag.base_frame = base_frame;
 }
+
+LogSourceOptions LogTopicArguments::options() const {
+  LogSourceOptions options;
+  apply(options);
+  return options;
+}
+
+void report_log_warnings(const MeasurementSource& source) {
+  if (const auto* bag = dynamic_cast<const BagSource*>(&source)) {
+    for (const auto& warning : bag->statistics().warnings)
+      std::fprintf(stderr, "laserslam: warning: %s\n", warning.c_str());
+  }
+}
+
+std::string log_help(const std::string& purpose) { return purpose + ": " + kLogFormats; }
 
 CLI::App& experiment_command(CLI::App& app) {
   for (CLI::App* sub : app.get_subcommands({})) {

@@ -3,7 +3,7 @@ laserslam_module(common DEPS Eigen3::Eigen)
 laserslam_module(geometry DEPS laserslam_common Eigen3::Eigen)
 laserslam_module(sensors DEPS laserslam_geometry)
 laserslam_module(io DEPS laserslam_sensors yaml-cpp nlohmann_json::nlohmann_json PNG::PNG ZLIB::ZLIB
-                 BZip2::BZip2 PkgConfig::LZ4)
+                 BZip2::BZip2 PkgConfig::LZ4 PkgConfig::ZSTD PkgConfig::SQLITE3)
 laserslam_module(sim DEPS laserslam_io laserslam_sensors)
 laserslam_module(devices DEPS laserslam_io laserslam_sensors Threads::Threads)
 laserslam_module(eval DEPS laserslam_io laserslam_geometry)
@@ -11,11 +11,18 @@ laserslam_module(grid DEPS laserslam_io laserslam_sensors)
 laserslam_module(matching DEPS laserslam_grid TBB::tbb)
 laserslam_module(landmarks DEPS laserslam_sensors)
 laserslam_module(perception DEPS laserslam_grid)
+# The run report: plain data in, one self-contained HTML page out (front end in report/web/).
+laserslam_module(report DEPS laserslam_grid laserslam_io OpenSSL::Crypto)
+include(${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake)
+laserslam_embed_files(laserslam_report HEADER laserslam/report/report_assets.h
+                      ENTRIES kReportScript report/web/report.js kReportStyle report/web/report.css)
 laserslam_module(slam DEPS laserslam_matching laserslam_landmarks TBB::tbb)
 laserslam_module(navigation DEPS laserslam_grid)
 laserslam_module(pipelines DEPS laserslam_slam laserslam_perception laserslam_navigation
-                 laserslam_sim laserslam_devices laserslam_eval laserslam_io)
+                 laserslam_sim laserslam_devices laserslam_eval laserslam_io laserslam_report)
+# HTTP for `view` and `--serve` (cpp-httplib from Debian): serves reports and live runs.
+laserslam_module(web DEPS laserslam_report laserslam_common PkgConfig::HTTPLIB Threads::Threads)
 
 # Everything, for the CLI, tests and benchmarks.
 add_library(laserslam INTERFACE)
-target_link_libraries(laserslam INTERFACE laserslam_pipelines)
+target_link_libraries(laserslam INTERFACE laserslam_pipelines laserslam_web)

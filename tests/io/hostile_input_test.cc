@@ -13,6 +13,7 @@
 #include "laserslam/io/image_file.h"
 #include "laserslam/io/map_yaml.h"
 #include "laserslam/io/options_yaml.h"
+#include "laserslam/io/rosbag2_metadata.h"
 #include "support/bag_writer.h"
 #include "support/input_error.h"
 #include "support/test_support.h"
@@ -31,16 +32,18 @@ TEST(BagChunkDecompression, DeclaredSizeBeyondTheDataIsRefusedBeforeAllocating) 
     SCOPED_TRACE(compression);
     std::vector<char> out;
     const std::string problem =
-        decompress_chunk(compression, testing::compress_chunk(compression, plain), kGiB, out);
+        decompress_chunk(ChunkContainer::kRosBag, compression,
+                         testing::compress_chunk(compression, plain), kGiB, out);
     EXPECT_FALSE(problem.empty());
     EXPECT_LT(out.capacity(), std::size_t{16} << 20U);  // not the gigabyte the header claims
   }
   std::vector<char> out;
-  EXPECT_EQ(decompress_chunk("none", plain, kGiB, out),
+  EXPECT_EQ(decompress_chunk(ChunkContainer::kRosBag, "none", plain, kGiB, out),
             "uncompressed chunk holds 1000 bytes, its header declares 1073741824");
-  EXPECT_EQ(decompress_chunk("bz2", testing::compress_chunk("bz2", plain), kGiB, out),
+  EXPECT_EQ(decompress_chunk(ChunkContainer::kRosBag, "bz2", testing::compress_chunk("bz2", plain),
+                             kGiB, out),
             "bz2 data decompresses to 1000 bytes, the chunk declares 1073741824");
-  EXPECT_EQ(decompress_chunk("zstd", plain, kGiB, out),
+  EXPECT_EQ(decompress_chunk(ChunkContainer::kRosBag, "zstd", plain, kGiB, out),
             "unknown compression 'zstd' (expected none, bz2 or lz4)");
 }
 
@@ -48,10 +51,47 @@ TEST(BagChunkDecompression, Bz2StillReadsExactlyAndRefusesMore) {
   const std::string plain(3'000'000, 'y');  // grows the output buffer past its first megabyte
   const std::string packed = testing::compress_chunk("bz2", plain);
   std::vector<char> out;
-  ASSERT_EQ(decompress_chunk("bz2", packed, plain.size(), out), "");
+  ASSERT_EQ(decompress_chunk(ChunkContainer::kRosBag, "bz2", packed, plain.size(), out), "");
   EXPECT_EQ(std::string(out.begin(), out.end()), plain);
-  EXPECT_EQ(decompress_chunk("bz2", packed, plain.size() - 1, out),
+  EXPECT_EQ(decompress_chunk(ChunkContainer::kRosBag, "bz2", packed, plain.size() - 1, out),
             "bz2 data decompresses to more than the chunk's declared size");
+}
+
+TEST(McapChunkDecompression, DeclaredSizeBeyondTheDataIsRefusedBeforeAllocating) {
+  const std::string plain(1000, 'x');
+  std::vector<char> out;
+  EXPECT_EQ(decompress_chunk(ChunkContainer::kMcap, "zstd", zstd_compress(plain, 3), kGiB, out),
+            "zstd data decompresses to 1000 bytes, the chunk declares 1073741824");
+  EXPECT_LT(out.capacity(), std::size_t{16} << 20U);  // not the gigabyte the header claims
+  EXPECT_EQ(decompress_chunk(ChunkContainer::kMcap, "", plain, kGiB, out),
+            "uncompressed chunk holds 1000 bytes, its header declares 1073741824");
+  const std::string lz4 = testing::compress_chunk("lz4", plain);
+  EXPECT_EQ(decompress_chunk(ChunkContainer::kMcap, "lz4", lz4, kGiB, out),
+            "lz4 data of " + std::to_string(lz4.size()) +
+                " bytes cannot hold the 1073741824 bytes its chunk declares");
+  EXPECT_EQ(decompress_chunk(ChunkContainer::kMcap, "bz2", plain, 1000, out),
+            "unknown compression 'bz2' (expected \"\" (none), lz4 or zstd)");
+}
+
+TEST(McapChunkDecompression, ZstdReadsExactlyAndRefusesMoreOrLess) {
+  const std::string plain(3'000'000, 'y');  // grows the output buffer past its first megabyte
+  const std::string packed = zstd_compress(plain, 3);
+  std::vector<char> out;
+  ASSERT_EQ(decompress_chunk(ChunkContainer::kMcap, "zstd", packed, plain.size(), out), "");
+  EXPECT_EQ(std::string(out.begin(), out.end()), plain);
+  // One byte more than declared fills the buffer exactly; the stream ends there.
+  EXPECT_EQ(decompress_chunk(ChunkContainer::kMcap, "zstd", packed, plain.size() - 1, out),
+            "zstd data decompresses to 3000000 bytes, the chunk declares 2999999");
+  // More than that stops at the buffer's end.
+  EXPECT_EQ(decompress_chunk(ChunkContainer::kMcap, "zstd", packed, plain.size() - 2, out),
+            "zstd data decompresses to more than the chunk's declared size");
+  EXPECT_EQ(decompress_chunk(ChunkContainer::kMcap, "zstd", packed.substr(0, packed.size() - 3),
+                             plain.size(), out),
+            "zstd data cut short (frame incomplete)");
+  // Two frames in one chunk are one stream of records.
+  ASSERT_EQ(decompress_chunk(ChunkContainer::kMcap, "zstd", packed + packed, 2 * plain.size(), out),
+            "");
+  EXPECT_EQ(out.size(), 2 * plain.size());
 }
 
 TEST(ImageFiles, PgmAnnouncingMorePixelsThanTheFileHoldsIsTruncated) {
@@ -132,6 +172,26 @@ TEST(OptionsYaml, KeyThatIsNotAWordIsAnError) {
   FlatOptions options;
   EXPECT_EQ(input_error_of([&] { load_options_file(dir / "o.yaml", options); }),
             (dir / "o.yaml").string() + ":1: (root): an option name must be a word");
+}
+
+// libFuzzer's finding (fuzz/regressions/rosbag2_metadata): yaml-cpp's operator[] on a scalar or
+// a list throws YAML::BadSubscript, which escaped as no InputError.
+TEST(Rosbag2Metadata, ScalarsWhereMapsBelongAreNoCrash) {
+  const std::string head = "rosbag2_bagfile_information:\n  relative_file_paths: [a.mcap]\n";
+  // An optional time that is not a map is not there.
+  EXPECT_EQ(parse_rosbag2_metadata("m.yaml", head + "  starting_time: 5\n  duration: [1]\n")
+                .starting_time_ns,
+            0U);
+  EXPECT_EQ(input_error_of([&] {
+              parse_rosbag2_metadata("m.yaml", head + "  topics_with_message_count: [5]\n");
+            }),
+            "m.yaml:3: topic_metadata: missing");
+  EXPECT_EQ(input_error_of([&] {
+              parse_rosbag2_metadata("m.yaml", head +
+                                                   "  topics_with_message_count:\n"
+                                                   "    - topic_metadata: {type: a/msg/B}\n");
+            }),
+            "m.yaml: topic_metadata.name: missing");
 }
 
 }  // namespace

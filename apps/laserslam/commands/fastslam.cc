@@ -7,6 +7,7 @@
 #include "laserslam/io/log_source.h"
 #include "laserslam/pipelines/fastslam_job.h"
 #include "laserslam/pipelines/landmark_truth.h"
+#include "laserslam/pipelines/run_recording.h"
 #include "laserslam/sim/scenarios.h"
 
 namespace laserslam::cli {
@@ -23,6 +24,7 @@ struct FastSlamArguments {
   bool skip_bad_lines = false;
   bool quiet = false;
   ConfigArguments config;
+  LogTopicArguments topics;
 };
 
 void print_summary(const Metrics& m, const std::string& out) {
@@ -44,7 +46,7 @@ void run_fastslam(const FastSlamArguments& arguments, const FastSlamJobOptions& 
     const ScenarioOptions scenario = scenario_defaults(arguments.scenario);
     truth = landmark_truth(scenario_world(scenario)->world(), scenario.laser_mount.z_m);
   }
-  LogSourceOptions log_options;
+  LogSourceOptions log_options = arguments.topics.options();
   log_options.carmen.skip_bad_lines = arguments.skip_bad_lines;
   auto source = open_log(arguments.log, log_options);
   const OutputDirectory output_directory(arguments.out);
@@ -52,7 +54,13 @@ void run_fastslam(const FastSlamArguments& arguments, const FastSlamJobOptions& 
   const FastSlamJobResult result =
       run_fastslam_job(*source, options, truth ? &*truth : nullptr, progress.callback());
   progress.finish();
+  report_log_warnings(*source);
   write_fastslam_outputs(arguments.out, result, options, truth ? &*truth : nullptr);
+  write_run_mcap(
+      std::filesystem::path(arguments.out) / "run.mcap",
+      {open_log(arguments.log, log_options).get()},
+      {result.estimate, TrajectoryFrame::kBase, result.map, options.map_export, options.mapper},
+      options.run_mcap);
   if (!arguments.quiet) print_summary(result.metrics, arguments.out);
 }
 
@@ -64,8 +72,8 @@ void add_fastslam_command(CLI::App& app) {
       "fastslam",
       "FastSLAM over curvature-scale-space corners and poles: trajectory.tum, landmarks.json, "
       "map.png, metrics.json");
-  command->add_option("--log", arguments->log, "Laser log with odometry (CARMEN, plain or .gz)")
-      ->required();
+  command->add_option("--log", arguments->log, log_help("Laser log with odometry"))->required();
+  arguments->topics.add_to(*command);
   command->add_option("--out", arguments->out, "Output folder")->required();
   command->add_option("--scenario", arguments->scenario,
                       "The log was simulated in this scenario: report the landmark map's errors "

@@ -7,6 +7,7 @@
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/log_source.h"
 #include "laserslam/pipelines/localize_job.h"
+#include "laserslam/pipelines/run_recording.h"
 
 namespace laserslam::cli {
 namespace {
@@ -21,6 +22,7 @@ struct LocalizeArguments {
   bool no_odometry = false;
   bool quiet = false;
   ConfigArguments config;
+  LogTopicArguments topics;
 };
 
 }  // namespace
@@ -32,7 +34,8 @@ void add_localize_command(CLI::App& app) {
                          "Localize a log in a fixed map (map.yaml + image): trajectory.tum, "
                          "localization.png, metrics.json");
   command->add_option("--map", arguments->map, "Map (map_server YAML)")->required();
-  command->add_option("--log", arguments->log, "Laser log (CARMEN, plain or .gz)")->required();
+  command->add_option("--log", arguments->log, log_help("Laser log"))->required();
+  arguments->topics.add_to(*command);
   command->add_option("--out", arguments->out, "Output folder")->required();
   command
       ->add_option("--initial-pose", arguments->initial_pose,
@@ -58,14 +61,20 @@ void add_localize_command(CLI::App& app) {
       initial =
           Pose2(arguments->initial_pose[0], arguments->initial_pose[1], arguments->initial_pose[2]);
     }
-    auto source = open_log(arguments->log);
+    auto source = open_log(arguments->log, arguments->topics.options());
     const OutputDirectory output_directory(arguments->out);
     ProgressReporter progress("localize", "scans", !arguments->quiet);
     LocalizeJobResult result =
         run_localize_job(*source, map, options, initial, progress.callback());
     progress.finish();
+    report_log_warnings(*source);
     result.metrics.set("peak_rss_mib", static_cast<double>(peak_rss_kib()) / 1024.0);
     write_localize_job_outputs(arguments->out, result, map, options);
+    write_run_mcap(
+        std::filesystem::path(arguments->out) / "run.mcap",
+        {open_log(arguments->log, arguments->topics.options()).get()},
+        {result.trajectory, TrajectoryFrame::kBase, map, options.map_export, std::nullopt},
+        options.run_mcap);
     if (!arguments->quiet) {
       std::printf("%zu scans localized (%.0f%% tracked), %.1f s; outputs in %s\n",
                   result.statistics.scans, 100.0 * result.metrics.number("tracked_fraction"),

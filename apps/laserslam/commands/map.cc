@@ -6,6 +6,7 @@
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/log_source.h"
 #include "laserslam/pipelines/map_job.h"
+#include "laserslam/pipelines/run_recording.h"
 
 namespace laserslam::cli {
 namespace {
@@ -27,8 +28,7 @@ void add_map_command(CLI::App& app) {
   auto arguments = std::make_shared<MapArguments>();
   CLI::App* command = app.add_subcommand(
       "map", "Map a log at its logged (e.g. corrected) poses: map.pgm/yaml/png, trajectory.tum");
-  command->add_option("--log", arguments->log, "Laser log (CARMEN, plain or .gz, or ROS 1 bag)")
-      ->required();
+  command->add_option("--log", arguments->log, log_help("Laser log"))->required();
   command->add_option("--out", arguments->out, "Output folder")->required();
   CLI::Option* resolution = command->add_option(
       "--resolution", arguments->resolution_m,
@@ -57,6 +57,7 @@ void add_map_command(CLI::App& app) {
     ProgressReporter progress("mapping", "scans", !arguments->quiet);
     MapJobResult result = run_map_job(*source, options, progress.callback());
     progress.finish();
+    report_log_warnings(*source);
     if (const auto* carmen = dynamic_cast<const CarmenReader*>(source.get())) {
       const auto& stats = carmen->statistics();
       result.metrics.set("bad_lines", stats.bad_lines);
@@ -67,6 +68,11 @@ void add_map_command(CLI::App& app) {
       }
     }
     write_map_job_outputs(arguments->out, result, options);
+    const auto log_again = open_log(arguments->log, log_options);
+    write_run_mcap(std::filesystem::path(arguments->out) / "run.mcap", {log_again.get()},
+                   {result.mapper.trajectory(), TrajectoryFrame::kLaser, result.mapper.grid(),
+                    options.map_export, options.mapper},
+                   options.run_mcap);
     if (!arguments->quiet) {
       std::printf("%zu scans, %zu cells updated, map written to %s\n",
                   result.mapper.scans_inserted(), result.mapper.cells_updated(),

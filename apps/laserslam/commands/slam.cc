@@ -5,8 +5,11 @@
 #include "commands.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/log_source.h"
+#include "laserslam/pipelines/run_recording.h"
+#include "laserslam/pipelines/live_frames.h"
 #include "laserslam/pipelines/slam_job.h"
 #include "live_slam.h"
+#include "serve.h"
 
 namespace laserslam::cli {
 namespace {
@@ -23,7 +26,9 @@ struct SlamArguments {
   double range_max_m = 0.0;
   bool quiet = false;
   ConfigArguments config;
+  LogTopicArguments topics;
   LiveArguments live;  // --sensor: a live scanner instead of --log
+  ServeArguments serve;
 };
 
 // Passes a source through and keeps its CARMEN statistics (bad lines) when it is done.
@@ -53,7 +58,7 @@ void run_slam_on_log(const SlamArguments& arguments, const SlamJobOptions& optio
   if (!arguments.resume.empty()) {
     resume = read_slam_state(std::filesystem::path(arguments.resume) / "state.lss");
   }
-  LogSourceOptions log_options;
+  LogSourceOptions log_options = arguments.topics.options();
   log_options.carmen.skip_bad_lines = arguments.skip_bad_lines;
   log_options.carmen.range_max_override_m = arguments.range_max_m;
   // The log is read once by the filter and again by the back end and for corrected.log.
@@ -64,8 +69,9 @@ void run_slam_on_log(const SlamArguments& arguments, const SlamJobOptions& optio
   };
   open();  // fails early on a missing or unreadable log
   const OutputDirectory output_directory(arguments.out);
+  LiveSession live_page(arguments.serve, "laserslam slam: " + arguments.log);
   ProgressReporter progress("slam", "scans", !arguments.quiet);
-  SlamJobResult result = run_slam_job(open, options, resume, progress.callback());
+  SlamJobResult result = run_slam_job(open, options, resume, progress.callback(), live_page.feed());
   progress.finish();
   result.metrics.set("peak_rss_mib", static_cast<double>(peak_rss_kib()) / 1024.0);
   result.metrics.set("bad_lines", bad_lines->bad_lines);
@@ -74,6 +80,12 @@ void run_slam_on_log(const SlamArguments& arguments, const SlamJobOptions& optio
                  bad_lines->bad_lines, bad_lines->first_bad_line_errors.front().c_str());
   }
   write_slam_job_outputs(arguments.out, result, options, open);
+  write_run_mcap(std::filesystem::path(arguments.out) / "run.mcap", {open().get()},
+                 {result.trajectory, TrajectoryFrame::kBase, result.state.grid, options.map_export,
+                  KnownPoseMapperOptions{options.slam.grid, options.slam.range_data,
+                                         options.slam.sensor_model}},
+                 options.run_mcap);
+  live_page.finish(final_frame(result.trajectory, result.state.grid, options.map_export));
   if (!arguments.quiet) {
     std::printf("%zu scans, %zu graph nodes, %zu loop closures, %.1f s; outputs in %s\n",
                 result.scans, result.graph.nodes, result.graph.closures_taken,
@@ -89,8 +101,10 @@ void add_slam_command(CLI::App& app) {
       "slam",
       "SLAM from a log or a live sensor (graph with loop closure, or particle filter plus "
       "graph): map.pgm/yaml/png, trajectory.tum, corrected.log, state.lss, neff.csv, metrics.json");
-  command->add_option("--log", arguments->log, "Laser log (CARMEN, plain or .gz)");
+  command->add_option("--log", arguments->log, log_help("Laser log"));
+  arguments->topics.add_to(*command);
   arguments->live.add_to(*command);
+  arguments->serve.add_to(*command);
   command->add_option("--out", arguments->out, "Output folder")->required();
   command->add_option("--resume", arguments->resume,
                       "Continue the map of an earlier run (its output folder, holding state.lss)");

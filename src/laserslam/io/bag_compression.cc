@@ -2,11 +2,14 @@
 
 #include <bzlib.h>
 #include <lz4frame.h>
+#include <zstd.h>
+#include <zstd_errors.h>
 
 #include <algorithm>
 #include <climits>
 #include <cstring>
 #include <memory>
+#include <stdexcept>
 
 namespace laserslam {
 namespace {
@@ -101,17 +104,63 @@ std::string lz4_decompress(std::string_view data, std::vector<char>& out) {
   return {};
 }
 
+struct ZstdContext {
+  ZSTD_DStream* stream = ZSTD_createDStream();
+  ~ZstdContext() { ZSTD_freeDStream(stream); }
+};
+
+// Streams the Zstandard data into `out`, which grows as output arrives (as bz2 above): zstd's
+// RLE blocks expand 4 bytes to 128 KiB, so a declared size cannot be checked against the data's
+// size, only against what the data really gives.
+std::string zstd_decompress(std::string_view data, std::size_t declared, std::vector<char>& out) {
+  const ZstdContext zstd;
+  if (zstd.stream == nullptr) return "cannot create a zstd decompression context";
+  const std::size_t capacity = declared + 1;
+  out.resize(std::min<std::size_t>(capacity, std::size_t{1} << 20U));
+  ZSTD_inBuffer in{data.data(), data.size(), 0};
+  ZSTD_outBuffer to{out.data(), out.size(), 0};
+  while (true) {
+    const std::size_t hint = ZSTD_decompressStream(zstd.stream, &to, &in);
+    if (ZSTD_isError(hint) != 0U) {
+      return std::string("zstd data corrupt (") + ZSTD_getErrorName(hint) + ")";
+    }
+    if (hint == 0 && in.pos == in.size) break;  // the last frame is complete
+    if (to.pos == to.size) {
+      if (to.size == capacity)
+        return "zstd data decompresses to more than the chunk's declared size";
+      out.resize(std::min(capacity, 2 * out.size()));
+      to = {out.data(), out.size(), to.pos};
+    } else if (in.pos == in.size) {
+      return "zstd data cut short (frame incomplete)";
+    }
+  }
+  out.resize(to.pos);
+  if (to.pos != declared) {
+    return "zstd data decompresses to " + std::to_string(to.pos) + " bytes, the chunk declares " +
+           std::to_string(declared);
+  }
+  return {};
+}
+
 }  // namespace
 
-std::string decompress_chunk(std::string_view compression, std::string_view data,
-                             std::size_t uncompressed_size, std::vector<char>& out) {
-  if (compression != "none" && compression != "bz2" && compression != "lz4") {
-    return "unknown compression '" + std::string(compression) + "' (expected none, bz2 or lz4)";
+std::string decompress_chunk(ChunkContainer container, std::string_view compression,
+                             std::string_view data, std::size_t uncompressed_size,
+                             std::vector<char>& out) {
+  const bool ros_bag = container == ChunkContainer::kRosBag;
+  const bool none = ros_bag ? compression == "none" : compression.empty();
+  if (!none && compression != "lz4" && compression != (ros_bag ? "bz2" : "zstd")) {
+    if (ros_bag) {
+      return "unknown compression '" + std::string(compression) + "' (expected none, bz2 or lz4)";
+    }
+    return "unknown compression '" + std::string(compression) +
+           "' (expected \"\" (none), lz4 or zstd)";
   }
   // The declared size is checked against what the data can hold before it is allocated: a
   // corrupt header must not make a small file take a gigabyte. LZ4 expands a byte to at most
-  // 255 (a match length grows by 255 per byte), so more than that is corrupt.
-  if (compression == "none" && data.size() != uncompressed_size) {
+  // 255 (a match length grows by 255 per byte), so more than that is corrupt; bz2 and zstd grow
+  // their buffer as the data decompresses.
+  if (none && data.size() != uncompressed_size) {
     return "uncompressed chunk holds " + std::to_string(data.size()) + " bytes, its header " +
            "declares " + std::to_string(uncompressed_size);
   }
@@ -120,12 +169,21 @@ std::string decompress_chunk(std::string_view compression, std::string_view data
            std::to_string(uncompressed_size) + " bytes its chunk declares";
   }
   if (compression == "bz2") return bz2_decompress(data, uncompressed_size, out);
+  if (compression == "zstd") return zstd_decompress(data, uncompressed_size, out);
   out.resize(uncompressed_size);
-  if (compression == "none") {
+  if (none) {
     if (!data.empty()) std::memcpy(out.data(), data.data(), data.size());
     return {};
   }
   return lz4_decompress(data, out);
+}
+
+std::string zstd_compress(std::string_view data, int level) {
+  std::string out(ZSTD_compressBound(data.size()), '\0');
+  const std::size_t size = ZSTD_compress(out.data(), out.size(), data.data(), data.size(), level);
+  if (ZSTD_isError(size) != 0U) throw std::runtime_error(ZSTD_getErrorName(size));
+  out.resize(size);
+  return out;
 }
 
 }  // namespace laserslam

@@ -10,6 +10,7 @@
 #include "laserslam/geometry/angle.h"
 #include "laserslam/geometry/attitude.h"
 #include "laserslam/io/carmen_reader.h"
+#include "laserslam/pipelines/live_frames.h"
 
 namespace laserslam {
 namespace {
@@ -52,6 +53,7 @@ void HeadSlamOptions::validate() const {
   filter.motion_source = MotionSource::kOdometry;
   validate_nested(filter, "slam");
   validate_nested(map_export, "map_export");
+  validate_nested(run_mcap, "run_mcap");
 }
 
 HeadSlam::HeadSlam(const HeadSlamOptions& options)
@@ -219,6 +221,7 @@ void HeadSlam::process(PendingScan& pending) {
     result_.projection.kept += scan.size();
     filter_->add_scan(scan, odometry);
   }
+  if (live_ != nullptr) live_publisher_.publish(*live_, *filter_, t, options_.map_export);
   result_.odometry.push_back({t, *start_pose_ * Pose2::between(*first_odometry_, odometry)});
   if (pending.truth) result_.truth.push_back({t, pending.truth->pose});
   ++scans_done_;
@@ -285,9 +288,11 @@ HeadSlamResult HeadSlam::finish(const std::string& source_name) {
 }
 
 HeadSlamResult run_headslam(const std::vector<MeasurementSource*>& sources,
-                            const HeadSlamOptions& options, const ProgressCallback& progress) {
+                            const HeadSlamOptions& options, const ProgressCallback& progress,
+                            LiveFeed* live) {
   const auto start = std::chrono::steady_clock::now();
   HeadSlam slam(options);
+  slam.set_live_feed(live);
   struct Head {
     std::optional<Measurement> measurement;
     SourcePosition where;

@@ -5,7 +5,9 @@
 #include "laserslam/io/carmen_writer.h"
 #include "laserslam/io/tum_file.h"
 #include "laserslam/pipelines/map_plot.h"
+#include "laserslam/pipelines/navigation_report.h"
 #include "laserslam/pipelines/navigation_run.h"
+#include "laserslam/report/report_html.h"
 
 namespace laserslam {
 namespace {
@@ -88,6 +90,7 @@ void write_navigation_outputs(const std::filesystem::path& directory,
   write_tum(directory / "odometry.tum", result.odometry);
   write_file_atomically(directory / "plans.json", plans_json(result));
   write_file_atomically(directory / "landmarks.json", landmarks_json(result));
+  write_report_html(directory, navigation_run_report(result, site));
   const double resolution = 0.1;
   const Eigen::Vector2d low = site.truth.origin_m;
   const Eigen::Vector2d high =

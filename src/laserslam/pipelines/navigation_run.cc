@@ -8,6 +8,7 @@
 #include "laserslam/common/validate.h"
 #include "laserslam/geometry/angle.h"
 #include "laserslam/pipelines/landmark_truth.h"
+#include "laserslam/pipelines/live_frames.h"
 #include "laserslam/sim/robot_simulation.h"
 #include "laserslam/sim/scenarios.h"
 
@@ -193,6 +194,7 @@ class Localizer {
     return dead_reckoning_;
   }
   const Pose2& dead_reckoning() const { return dead_reckoning_; }
+  const FastSlam& fastslam() const { return slam_; }  // the live page's particles (--serve)
   std::vector<LandmarkEstimate> landmarks() const {
     return kind_ == Localization::kFastSlam ? slam_.best_landmarks()
                                             : std::vector<LandmarkEstimate>{};
@@ -243,8 +245,12 @@ class ClosedLoop {
     last_grid_update_s_ = platform_.time_s();
   }
 
-  NavigationRunResult run(const ProgressCallback& progress) {
+  NavigationRunResult run(const ProgressCallback& progress, LiveFeed* live) {
     while (cycle()) {
+      if (live != nullptr) {
+        publish_fastslam(*live, localizer_.fastslam(), estimate_, step_.timestamp_s,
+                         navigator_.path(), mapper_.grid());
+      }
       if (progress && errors_.cycles % 50 == 0) {
         const double elapsed_s = platform_.time_s() - scenario_.start_time_s;
         progress({errors_.cycles, 0, std::min(1.0, elapsed_s / options_.max_time_s)});
@@ -352,11 +358,11 @@ void set_run_metrics(NavigationRunResult& result, const ShortestPath& shortest,
 
 NavigationRunResult run_navigation(const ScenarioOptions& scenario, const NavigationSite& site,
                                    const NavigationTask& task, const NavigationRunOptions& options,
-                                   const ProgressCallback& progress) {
+                                   const ProgressCallback& progress, LiveFeed* live) {
   options.validate();
   const auto wall_start = std::chrono::steady_clock::now();
   ClosedLoop loop(scenario, site, task, options);
-  NavigationRunResult result = loop.run(progress);
+  NavigationRunResult result = loop.run(progress, live);
   const ShortestPath shortest = shortest_path(site, task.start.translation(), task.goal);
   result.shortest_length_m = shortest.length_m;
   result.shortest_waypoints = shortest.waypoints;

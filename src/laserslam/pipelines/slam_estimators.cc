@@ -1,6 +1,7 @@
 #include "laserslam/pipelines/slam_estimators.h"
 
 #include "laserslam/common/error.h"
+#include "laserslam/pipelines/live_frames.h"
 
 namespace laserslam {
 namespace {
@@ -81,8 +82,12 @@ SlamEstimate run_filter_estimate(const SourceOpener& open, SlamEstimatorSetup se
   {
     const auto source = open();
     ScanStream stream(*source, setup.laser, with_odometry);
+    RbpfLivePublisher live_publisher;
     while (auto item = stream.next()) {
       filter.add_scan(*item->scan, item->odometry);
+      if (setup.live != nullptr) {
+        live_publisher.publish(*setup.live, filter, item->scan->timestamp_s, *setup.map_export);
+      }
       if (item->odometry && with_odometry) {
         estimate.odometry.push_back({item->scan->timestamp_s, *item->odometry});
       }

@@ -8,6 +8,7 @@
 
 #include "laserslam/common/progress.h"
 #include "laserslam/geometry/trajectory.h"
+#include "laserslam/grid/map_export.h"
 #include "laserslam/matching/matchable_map.h"
 #include "laserslam/pipelines/scan_stream.h"
 #include "laserslam/slam/graph/graph_slam.h"
@@ -15,6 +16,8 @@
 #include "laserslam/slam/rbpf.h"
 
 namespace laserslam {
+
+class LiveFeed;  // report/live_feed.h
 
 // The two ways `laserslam slam` estimates (Sec. "Two ways to run it" of docs/slam.md): the
 // particle filter with the graph back end behind it, or the graph method's scan-to-submap front
@@ -51,6 +54,8 @@ struct SlamEstimatorSetup {
   std::string laser;
   RbpfStart start;  // the filter's start (resuming)
   ProgressCallback progress;
+  LiveFeed* live = nullptr;  // a live page (--serve): the filter's state after every scan
+  const MapExportOptions* map_export = nullptr;
 };
 
 // The particle filter over the log, then (when enabled) its best particle's path through the

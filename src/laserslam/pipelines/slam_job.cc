@@ -9,6 +9,9 @@
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/carmen_writer.h"
 #include "laserslam/io/tum_file.h"
+#include "laserslam/pipelines/job_reports.h"
+#include "laserslam/pipelines/live_frames.h"
+#include "laserslam/report/report_html.h"
 
 namespace laserslam {
 namespace {
@@ -25,6 +28,7 @@ void SlamJobOptions::validate() const {
   validate_nested(back_end, "back_end");
   validate_nested(refinement, "refinement");
   validate_nested(map_export, "map_export");
+  validate_nested(run_mcap, "run_mcap");
 }
 
 namespace {
@@ -60,6 +64,17 @@ RbpfStart resume_start(const SlamJobOptions& options, const std::optional<SlamSt
                          "', which the resumed map was built from");
   }
   throw InputError(log, 0, "", "log holds no laser scans");
+}
+
+// The closures the back end took, where they put their nodes, for report.html.
+std::vector<LoopClosureMark> loop_closure_marks(const GraphSlam& graph) {
+  std::vector<LoopClosureMark> marks;
+  for (const LoopClosureEvent& closure : graph.loop_closures()) {
+    marks.push_back({closure.timestamp_s, graph.node_pose(closure.node),
+                     graph.submap_pose(closure.submap) * closure.relative, closure.weight,
+                     closure.score});
+  }
+  return marks;
 }
 
 // The estimate's scans as the map and the refinement read them; a resumed run's map lies under.
@@ -118,7 +133,7 @@ void set_estimate_metrics(const SlamEstimate& estimate, const SlamJobOptions& op
     metrics.set("loop_closures", graph.closures_taken);
     std::size_t rejected = 0;
     for (const LoopClosureEvent& closure : estimate.graph->loop_closures()) {
-      if (closure.weight < 0.5) ++rejected;
+      if (closure.weight < LoopClosureMark::kDownWeightedBelow) ++rejected;
     }
     metrics.set("loop_closures_down_weighted", rejected);
     metrics.set("loop_closure_search_time_s", graph.search_s);
@@ -175,8 +190,8 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& options,
-                           const std::optional<SlamState>& resume,
-                           const ProgressCallback& progress) {
+                           const std::optional<SlamState>& resume, const ProgressCallback& progress,
+                           LiveFeed* live) {
   options.validate();
   const auto start_time = std::chrono::steady_clock::now();
   SlamEstimatorSetup setup{
@@ -186,7 +201,9 @@ SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& optio
       options.back_end_enabled,
       options.laser_sensor.empty() && resume ? resume->laser_sensor : options.laser_sensor,
       resume_start(options, resume),
-      progress};
+      progress,
+      live,
+      &options.map_export};
   SlamEstimate estimate = options.method == SlamMethod::kGraph
                               ? run_graph_estimate(open, setup)
                               : run_filter_estimate(open, std::move(setup));
@@ -197,6 +214,7 @@ SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& optio
   if (estimate.graph) {
     result.graph = estimate.graph->statistics();
     result.loop_closures = estimate.graph->loop_closures();
+    result.loop_closure_marks = loop_closure_marks(*estimate.graph);
   }
   result.filter_trajectory = estimate.front_end;
   result.odometry = estimate.odometry;
@@ -269,6 +287,7 @@ void write_slam_job_outputs(const std::filesystem::path& directory, const SlamJo
     }
     writer.commit();
   }
+  write_report_html(directory, slam_run_report(result, options));
   result.metrics.write(directory);
 }
 

@@ -7,6 +7,8 @@
 #include "laserslam/common/progress.h"
 #include "laserslam/grid/map_export.h"
 #include "laserslam/io/metrics.h"
+#include "laserslam/pipelines/run_recording.h"
+#include "laserslam/pipelines/loop_closure_mark.h"
 #include "laserslam/pipelines/scan_stream.h"
 #include "laserslam/pipelines/slam_estimators.h"
 #include "laserslam/pipelines/slam_refinement.h"
@@ -15,6 +17,8 @@
 #include "laserslam/slam/rbpf.h"
 
 namespace laserslam {
+
+class LiveFeed;  // report/live_feed.h: a live page's feed (--serve), after every scan
 
 struct SlamJobOptions {
   SlamMethod method = SlamMethod::kGraph;
@@ -25,6 +29,7 @@ struct SlamJobOptions {
   GraphSlamOptions back_end;  // the loop-closing graph behind either front end
   RefinementOptions refinement;
   MapExportOptions map_export;
+  RunRecordingOptions run_mcap;
   // The laser the map is built from (FLASER, RLASER, a ROS topic); empty: the first one seen.
   std::string laser_sensor;
 
@@ -37,6 +42,7 @@ struct SlamJobOptions {
     v("back_end", back_end);
     v("refinement", refinement);
     v("map_export", map_export);
+    v("run_mcap", run_mcap);
     v("laser_sensor", laser_sensor);
   }
   void validate() const;
@@ -52,6 +58,7 @@ struct SlamJobResult {
   GraphSlamStatistics graph;     // the back end's
   std::vector<LoopClosureEvent> loop_closures;
   std::size_t scans = 0;  // of this run
+  std::vector<LoopClosureMark> loop_closure_marks;  // the back end's, for report.html
   Metrics metrics;
 };
 
@@ -61,7 +68,7 @@ struct SlamJobResult {
 // odometry mode, or the state does not fit the options.
 SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& options,
                            const std::optional<SlamState>& resume = std::nullopt,
-                           const ProgressCallback& progress = {});
+                           const ProgressCallback& progress = {}, LiveFeed* live = nullptr);
 
 // map.pgm/yaml/png, trajectory.tum, filter_trajectory.tum, neff.csv, state.lss, metrics.json
 // and, when `open` is given, corrected.log (CARMEN, the log with its scans at the corrected

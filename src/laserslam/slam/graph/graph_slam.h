@@ -108,6 +108,7 @@ class GraphSlam {
   std::size_t node_count() const { return nodes_.size(); }
   // Global poses of the nodes (the latest solution, and the local poses carried over since).
   Pose2 node_pose(std::size_t node) const { return poses_.nodes[node]; }
+  Pose2 submap_pose(std::size_t submap) const { return poses_.submaps[submap]; }
   double node_timestamp_s(std::size_t node) const { return nodes_[node]->timestamp_s; }
   Pose2 node_local_pose(std::size_t node) const { return nodes_[node]->local_pose; }
   const std::vector<LoopClosureEvent>& loop_closures() const { return closures_; }
