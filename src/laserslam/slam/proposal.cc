@@ -60,6 +60,54 @@ ProposalDraw Proposal::classic(const DistanceField& field,
   return draw;
 }
 
+namespace {
+
+// The moments of τ = likelihood × prior over the 27 points of `lattice` around `centre`
+// (Grisetti et al. 2007, eqs. 19-21), relative to `centre`, with their normaliser η and the
+// log τ the values were scaled by.
+struct LatticeFit {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  double eta = 0.0;
+  double max_log_tau = -1e300;
+};
+
+template <typename LogLikelihood>
+LatticeFit fit_lattice(const LogLikelihood& log_likelihood, const PoseGaussian& prior,
+                       const Pose2& centre, const Eigen::Matrix3d& lattice) {
+  const Eigen::Matrix3d prior_information = prior.covariance.inverse();
+  const double prior_log_normaliser =
+      -0.5 * std::log(std::pow(2.0 * std::numbers::pi, 3) * prior.covariance.determinant());
+  std::array<Pose2, 27> samples;
+  std::array<double, 27> log_tau{};
+  LatticeFit fit;
+  for (int j = 0; j < 27; ++j) {
+    const Eigen::Vector3d k(j % 3 - 1, (j / 3) % 3 - 1, j / 9 - 1);
+    samples[static_cast<std::size_t>(j)] = offset(centre, lattice * k);
+    const Eigen::Vector3d from_prior = difference(samples[static_cast<std::size_t>(j)], prior.mean);
+    const double log_prior =
+        prior_log_normaliser - 0.5 * from_prior.dot(prior_information * from_prior);
+    const double value = log_likelihood(samples[static_cast<std::size_t>(j)]) + log_prior;
+    log_tau[static_cast<std::size_t>(j)] = value;
+    fit.max_log_tau = std::max(fit.max_log_tau, value);
+  }
+  std::array<double, 27> tau{};
+  for (std::size_t j = 0; j < 27; ++j) {
+    tau[j] = std::exp(log_tau[j] - fit.max_log_tau);
+    fit.eta += tau[j];
+    fit.mean += tau[j] * difference(samples[j], centre);
+  }
+  fit.mean /= fit.eta;
+  for (std::size_t j = 0; j < 27; ++j) {
+    const Eigen::Vector3d d = difference(samples[j], centre) - fit.mean;
+    fit.covariance += tau[j] * d * d.transpose();
+  }
+  fit.covariance /= fit.eta;
+  return fit;
+}
+
+}  // namespace
+
 ProposalDraw Proposal::draw(const DistanceField& field, const std::vector<Eigen::Vector2d>& points,
                             const Pose2& previous, const PoseGaussian& prior, const Pose2& motion,
                             const MotionModel& motion_model, const Pose2& initial_guess,
@@ -73,8 +121,6 @@ ProposalDraw Proposal::draw(const DistanceField& field, const std::vector<Eigen:
   }
   const double gain = options_.likelihood_gain;
   const Eigen::Matrix3d prior_information = prior.covariance.inverse();
-  const double prior_log_normaliser =
-      -0.5 * std::log(std::pow(2.0 * std::numbers::pi, 3) * prior.covariance.determinant());
   // Laplace approximation of likelihood × prior around the scan-match mode: where to sample.
   const Eigen::Matrix3d likelihood_information = gain * match.constrained_information;
   const Eigen::Matrix3d expected_covariance =
@@ -86,36 +132,13 @@ ProposalDraw Proposal::draw(const DistanceField& field, const std::vector<Eigen:
       eigen.eigenvectors() *
       (options_.lattice_spread * eigen.eigenvalues().cwiseMax(1e-12).cwiseSqrt()).asDiagonal();
 
-  std::array<Pose2, 27> samples;
-  std::array<double, 27> log_tau{};
-  double max_log_tau = -1e300;
-  for (int j = 0; j < 27; ++j) {
-    const Eigen::Vector3d k(j % 3 - 1, (j / 3) % 3 - 1, j / 9 - 1);
-    samples[static_cast<std::size_t>(j)] = offset(centre, lattice * k);
-    const Eigen::Vector3d from_prior = difference(samples[static_cast<std::size_t>(j)], prior.mean);
-    const double log_prior =
-        prior_log_normaliser - 0.5 * from_prior.dot(prior_information * from_prior);
-    const double value =
-        gain * matcher_->log_likelihood(field, points, samples[static_cast<std::size_t>(j)]) +
-        log_prior;
-    log_tau[static_cast<std::size_t>(j)] = value;
-    max_log_tau = std::max(max_log_tau, value);
-  }
-  double eta = 0.0;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  std::array<double, 27> tau{};
-  for (std::size_t j = 0; j < 27; ++j) {
-    tau[j] = std::exp(log_tau[j] - max_log_tau);
-    eta += tau[j];
-    mean += tau[j] * difference(samples[j], centre);
-  }
-  mean /= eta;
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (std::size_t j = 0; j < 27; ++j) {
-    const Eigen::Vector3d d = difference(samples[j], centre) - mean;
-    covariance += tau[j] * d * d.transpose();
-  }
-  covariance /= eta;
+  const LatticeFit fit = fit_lattice(
+      [&](const Pose2& pose) { return gain * matcher_->log_likelihood(field, points, pose); },
+      prior, centre, lattice);
+  const double max_log_tau = fit.max_log_tau;
+  const double eta = fit.eta;
+  const Eigen::Vector3d mean = fit.mean;
+  Eigen::Matrix3d covariance = fit.covariance;
   // A lattice too coarse for a sharp peak leaves (almost) all mass on one point.
   if (Eigen::LLT<Eigen::Matrix3d>(covariance).info() != Eigen::Success ||
       covariance.determinant() < 1e-6 * expected_covariance.determinant()) {
