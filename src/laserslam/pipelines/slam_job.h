@@ -7,8 +7,8 @@
 #include "laserslam/common/progress.h"
 #include "laserslam/grid/map_export.h"
 #include "laserslam/io/metrics.h"
-#include "laserslam/pipelines/run_recording.h"
 #include "laserslam/pipelines/loop_closure_mark.h"
+#include "laserslam/pipelines/run_recording.h"
 #include "laserslam/pipelines/scan_stream.h"
 #include "laserslam/pipelines/slam_estimators.h"
 #include "laserslam/pipelines/slam_refinement.h"
@@ -57,7 +57,7 @@ struct SlamJobResult {
   RbpfStatistics statistics;     // the filter's (method filter)
   GraphSlamStatistics graph;     // the back end's
   std::vector<LoopClosureEvent> loop_closures;
-  std::size_t scans = 0;  // of this run
+  std::size_t scans = 0;                            // of this run
   std::vector<LoopClosureMark> loop_closure_marks;  // the back end's, for report.html
   Metrics metrics;
 };
