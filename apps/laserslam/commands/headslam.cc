@@ -8,8 +8,8 @@
 #include "laserslam/io/marker_file.h"
 #include "laserslam/pipelines/headslam_outputs.h"
 #include "laserslam/pipelines/headslam_presets.h"
-#include "laserslam/pipelines/run_recording.h"
 #include "laserslam/pipelines/live_frames.h"
+#include "laserslam/pipelines/run_recording.h"
 #include "serve.h"
 
 namespace laserslam::cli {
