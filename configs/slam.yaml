@@ -64,6 +64,9 @@ local_slam:                           # the graph method's front end (scan-to-su
   submaps:
     nodes_per_submap: 30
   min_match_score: 0.15
+  second_hypothesis: true             # also match from constant velocity when odometry disagrees
+  second_hypothesis_window_share: 0.5 # ... by more than this share of the search window
+  second_hypothesis_min_gain: 0.3     # ... and keep it when it scores this much more
 back_end_enabled: true                # filter method: run the graph back end behind the filter
 back_end:                             # loop closure and the pose graph (docs/slam.md)
   optimize_every_n_nodes: 25          # solved in the background every K nodes, and at the end
