@@ -82,7 +82,8 @@ LatticeFit fit_lattice(const LogLikelihood& log_likelihood, const PoseGaussian& 
   std::array<double, 27> log_tau{};
   LatticeFit fit;
   for (int j = 0; j < 27; ++j) {
-    const Eigen::Vector3d k(j % 3 - 1, (j / 3) % 3 - 1, j / 9 - 1);
+    const Eigen::Vector3d k(static_cast<double>(j % 3 - 1), static_cast<double>((j / 3) % 3 - 1),
+                            static_cast<double>(j / 9 - 1));
     samples[static_cast<std::size_t>(j)] = offset(centre, lattice * k);
     const Eigen::Vector3d from_prior = difference(samples[static_cast<std::size_t>(j)], prior.mean);
     const double log_prior =

@@ -162,9 +162,10 @@ class GraphSlam::Worker {
     std::map<std::size_t, std::shared_ptr<const PrecomputationStack>> needed;
     for (const SearchPair& pair : pairs) needed[pair.submap] = nullptr;
     std::vector<std::size_t> missing;
-    for (auto& [id, stack] : needed) {
+    for (auto& [submap_id, stack] : needed) {
+      const std::size_t id = submap_id;
       const auto cached = std::find_if(cache_.begin(), cache_.end(),
-                                       [&](const auto& entry) { return entry.first == id; });
+                                       [id](const auto& entry) { return entry.first == id; });
       if (cached != cache_.end()) {
         stack = cached->second;
         cache_.splice(cache_.begin(), cache_, cached);

@@ -88,6 +88,9 @@ LocalScan LocalSlam::add_scan(const LaserScan& scan, const std::optional<Pose2>&
                               ? start_->pose * Pose2::between(*start_->odometry, *odometry)
                               : start_->pose;
     }
+    node_policy_.should_update(Pose2(), scan.timestamp_s);  // the first scan is a node
+    result.node =
+        make_node(scan, odometry, result.local_pose, std::move(points), Eigen::Matrix3d::Zero());
   } else {
     const Pose2 motion = with_odometry
                              ? Pose2::between(*last_odometry_, odometry.value_or(*last_odometry_))
@@ -106,11 +109,6 @@ LocalScan LocalSlam::add_scan(const LaserScan& scan, const std::optional<Pose2>&
           scan, odometry, result.local_pose, std::move(points),
           result.matched ? match.constrained_information : Eigen::Matrix3d::Zero().eval());
     }
-  }
-  if (!last_pose_) {
-    node_policy_.should_update(Pose2(), scan.timestamp_s);  // the first scan is a node
-    result.node =
-        make_node(scan, odometry, result.local_pose, std::move(points), Eigen::Matrix3d::Zero());
   }
   last_pose_ = result.local_pose;
   if (with_odometry) last_odometry_ = odometry.value_or(last_odometry_.value_or(Pose2()));
