@@ -1,12 +1,17 @@
-// Latency of live SLAM: from a telegram's last byte to its pose, for the wheelchair's LMS1xx
-// (50 Hz, CoLa-B over TCP) and the UST-10LX (40 Hz, SCIP 2.0 over TCP), served by the emulators
-// from the simulator in this process, the particle filter on the other side.
+// Live processing on a device stream: scans received / processed / dropped and the latency from
+// a telegram's last byte to its pose, for
+//   slam      the wheelchair's LMS1xx (50 Hz, CoLa-B over TCP) and a UST-10LX (40 Hz, SCIP 2.0)
+//   headslam  the helmet's UST-10LX (40 Hz) with the IMU log the emulator writes beside it
+//   navigate  the wheelchair's closed loop on the LMS1xx (50 Hz) and the platform channel in
+//             real time (the emulator moves the chair by the navigator's commands)
+// served by the emulators from the simulator in this process, the live front end on the other
+// side. One line per configuration:
 //
-//   live_latency_runner [--seconds S] [--particles N]
+//   live_latency_runner [--seconds S] [--particles N] [--only slam|headslam|navigate]
 //
-// Prints per configuration: scans received / processed / dropped, latency median and p99, the
-// wall time and the process's CPU time (user + sys) over the run. On a shared machine the
-// wall-clock latencies are "under load" figures; the CPU time per scan is the steadier number.
+// On a shared machine the wall-clock latencies and drop counts are "under load" figures; the
+// CPU time per processed scan (driver, recording, estimator; the emulator's thread apart) is the
+// steadier number.
 #include <sys/resource.h>
 #include <time.h>
 
@@ -17,9 +22,12 @@
 #include <thread>
 
 #include "laserslam/devices/device_source.h"
-#include "laserslam/devices/fd_stream.h"
 #include "laserslam/pipelines/device_emulation.h"
+#include "laserslam/pipelines/device_platform.h"
+#include "laserslam/pipelines/headslam_presets.h"
+#include "laserslam/pipelines/live_headslam.h"
 #include "laserslam/pipelines/live_slam.h"
+#include "laserslam/pipelines/navigation_run.h"
 #include "laserslam/sim/scenarios.h"
 
 namespace {
@@ -33,54 +41,160 @@ double cpu_seconds() {
          (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e6;
 }
 
-void run(const std::string& label, const std::string& scenario_name, const std::string& laser,
-         const std::string& device, double seconds, std::size_t particles) {
-  ScenarioOptions scenario = scenario_defaults(scenario_name);
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + t.tv_nsec / 1e9;
+}
+
+// An emulator in a thread of its own, until stopped.
+class Emulator {
+ public:
+  Emulator(const ScenarioOptions& scenario, const DeviceEmulationOptions& options)
+      : thread_([this, scenario, options] {
+          serve_scenario(scenario, options, stop_, [this](const ServedEndpoints& e) {
+            std::lock_guard lock(mutex_);
+            endpoints_ = e;
+            ready_ = true;
+          });
+          cpu_s_ = thread_cpu_seconds();
+        }) {
+    while (!is_ready()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ~Emulator() { stop(); }
+  Emulator(const Emulator&) = delete;
+  Emulator& operator=(const Emulator&) = delete;
+  ServedEndpoints endpoints() {
+    std::lock_guard lock(mutex_);
+    return endpoints_;
+  }
+  // Stops it; the CPU time its thread used.
+  double stop() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+    return cpu_s_;
+  }
+
+ private:
+  bool is_ready() {
+    std::lock_guard lock(mutex_);
+    return ready_;
+  }
+  std::atomic<bool> stop_{false};
+  std::mutex mutex_;
+  ServedEndpoints endpoints_;
+  bool ready_ = false;
+  double cpu_s_ = 0.0;
+  std::thread thread_;
+};
+
+ScenarioOptions device_scenario(const std::string& name, const std::string& laser,
+                                const std::string& device) {
+  ScenarioOptions scenario = scenario_defaults(name);
   if (!laser.empty()) scenario.laser = *laser_model_preset(laser);
-  scenario = scenario_for_device(scenario, device);
+  return scenario_for_device(scenario, device);
+}
+
+void report(const std::string& label, const LiveStatistics& s, double cpu_s, double emulator_s) {
+  std::printf(
+      "%-34s received %5zu processed %5zu dropped %4zu  latency median %6.1f ms p99 %6.1f ms  "
+      "wall %.1f s  CPU %.1f s (%.2f ms per processed scan; emulator %.1f s apart)\n",
+      label.c_str(), s.received, s.processed, s.dropped, 1e3 * percentile(s.latencies_s, 0.5),
+      1e3 * percentile(s.latencies_s, 0.99), s.wall_s, cpu_s,
+      s.processed ? 1e3 * cpu_s / static_cast<double>(s.processed) : 0.0, emulator_s);
+  std::fflush(stdout);
+}
+
+std::filesystem::path scratch(const std::string& name) {
+  const auto directory = std::filesystem::temp_directory_path() / ("laserslam-live-bench-" + name);
+  std::filesystem::remove_all(directory);
+  std::filesystem::create_directories(directory);
+  return directory;
+}
+
+void run_slam(const std::string& label, const ScenarioOptions& scenario, const std::string& device,
+              double seconds, std::size_t particles) {
   DeviceEmulationOptions serve;
   serve.device = device;
   serve.port = 0;
-  std::atomic<bool> stop{false};
-  std::atomic<int> port{0};
-  double emulator_cpu = 0.0;  // the emulator's and simulator's own thread
-  std::thread emulator([&] {
-    serve_scenario(scenario, serve, stop, [&](const std::string& uri) {
-      port = std::stoi(uri.substr(uri.rfind(':') + 1));
-    });
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    emulator_cpu = t.tv_sec + t.tv_nsec / 1e9;
-  });
-  while (port == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  Emulator emulator(scenario, serve);
   DeviceOptions options;
-  const SensorUri uri = parse_sensor_uri(device + "://127.0.0.1:" + std::to_string(port.load()));
-  DeviceSource source(open_device(uri, options), options.reconnect);
+  DeviceSource source(open_device(parse_sensor_uri(emulator.endpoints().device_uri), options),
+                      options.reconnect);
   source.set_end_time(steady_seconds() + seconds);
   SlamJobOptions slam;
   slam.slam.particles = particles;
   slam.slam.motion_source = MotionSource::kNone;
   LiveSlamOptions live;
   live.snapshot_interval_s = 0.0;
-  const std::filesystem::path directory =
-      std::filesystem::temp_directory_path() / ("laserslam-live-bench-" + device);
-  std::filesystem::create_directories(directory);
+  const auto directory = scratch(device);
   const double cpu_before = cpu_seconds();
-  const LiveSlamStatistics statistics =
+  const LiveStatistics statistics =
       run_live_front_end(source, slam, live, directory, directory / "input.clf", {});
   source.close();
-  stop = true;
-  emulator.join();
-  const double cpu = cpu_seconds() - cpu_before - emulator_cpu;
+  const double emulator_cpu = emulator.stop();
+  report(label, statistics, cpu_seconds() - cpu_before - emulator_cpu, emulator_cpu);
   std::filesystem::remove_all(directory);
-  std::printf(
-      "%-28s received %5zu processed %5zu dropped %4zu  latency median %6.1f ms p99 %6.1f ms  "
-      "wall %.1f s  CPU %.1f s (%.2f ms per processed scan; driver, recording, filter; emulator "
-      "%.1f s apart)\n",
-      label.c_str(), statistics.received, statistics.processed, statistics.dropped,
-      1e3 * percentile(statistics.latencies_s, 0.5), 1e3 * percentile(statistics.latencies_s, 0.99),
-      statistics.wall_s, cpu, statistics.processed ? 1e3 * cpu / statistics.processed : 0.0,
-      emulator_cpu);
+}
+
+void run_headslam_live(double seconds, std::size_t particles) {
+  const auto directory = scratch("headslam");
+  DeviceEmulationOptions serve;
+  serve.device = "urg";
+  serve.port = 0;
+  serve.imu_log = (directory / "served-imu.log").string();
+  Emulator emulator(device_scenario("corridor-open", "hokuyo-ust-10lx", "urg"), serve);
+  DeviceOptions options;
+  DeviceSource source(open_device(parse_sensor_uri(emulator.endpoints().device_uri), options),
+                      options.reconnect);
+  source.set_end_time(steady_seconds() + seconds);
+  HeadSlamOptions head = headslam_preset("laserslam");
+  head.slam.particles = particles;
+  LiveHeadSlamOptions live;
+  live.live.snapshot_interval_s = 0.0;
+  GrowingLog imu(serve.imu_log);
+  const double cpu_before = cpu_seconds();
+  const LiveHeadSlamStatistics statistics = run_live_headslam(
+      source, imu, head, live, directory, directory / "input.clf", directory / "imu.log", {}, {});
+  source.close();
+  const double emulator_cpu = emulator.stop();
+  report("headslam helmet UST-10LX 40 Hz+IMU", statistics.scans,
+         cpu_seconds() - cpu_before - emulator_cpu, emulator_cpu);
+  std::filesystem::remove_all(directory);
+}
+
+void run_navigate_live(double seconds, std::size_t particles) {
+  ScenarioOptions scenario = device_scenario("wheelchair-outdoor", "", "lms1xx");  // 50 Hz
+  NavigationRunOptions options;
+  options.fastslam.particles = particles;
+  const NavigationSite site = make_navigation_site(scenario, options);
+  const NavigationTask task = *random_task(site, options, 1);
+  DeviceEmulationOptions serve;
+  serve.device = "lms1xx";
+  serve.port = 0;
+  serve.platform_port = 0;
+  serve.start = task.start;
+  Emulator emulator(scenario, serve);
+  const ServedEndpoints endpoints = emulator.endpoints();
+  PlatformLink link(endpoints.platform_uri, 5.0);
+  DeviceOptions device_options;  // host clock, as the platform's
+  device_options.lms1xx.range_max_m = scenario.laser.range_max_m;
+  DeviceSource source(open_device(parse_sensor_uri(endpoints.device_uri), device_options),
+                      device_options.reconnect);
+  source.set_end_time(steady_seconds() + seconds);
+  const auto directory = scratch("navigate");
+  const double cpu_before = cpu_seconds();
+  LiveScanFeed feed(source, directory / "input.clf", 1, 0.5);
+  DevicePlatform platform(feed, link, {scenario.laser_mount.planar(), 1.0}, nullptr);
+  const NavigationRunResult result = run_navigation(platform, site, task, options);
+  feed.stop();
+  feed.finish();
+  source.close();
+  const double emulator_cpu = emulator.stop();
+  report("navigate wheelchair LMS1xx 50 Hz", platform.statistics(),
+         cpu_seconds() - cpu_before - emulator_cpu, emulator_cpu);
+  std::printf("  (%s)\n", result.summary().c_str());
+  std::filesystem::remove_all(directory);
 }
 
 }  // namespace
@@ -88,12 +202,21 @@ void run(const std::string& label, const std::string& scenario_name, const std::
 int main(int argc, char** argv) {
   double seconds = 20.0;
   std::size_t particles = 30;
+  std::string only;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (std::strcmp(argv[i], "--seconds") == 0) seconds = std::atof(argv[i + 1]);
     if (std::strcmp(argv[i], "--particles") == 0) particles = std::stoul(argv[i + 1]);
+    if (std::strcmp(argv[i], "--only") == 0) only = argv[i + 1];
   }
-  std::printf("live SLAM latency, %zu particles, %.0f s per configuration\n", particles, seconds);
-  run("wheelchair LMS1xx 50 Hz", "wheelchair-outdoor", "", "lms1xx", seconds, particles);
-  run("helmet UST-10LX 40 Hz", "corridor-open", "hokuyo-ust-10lx", "urg", seconds, particles);
+  std::printf("live processing on device streams, %zu particles, %.0f s per configuration\n",
+              particles, seconds);
+  if (only.empty() || only == "slam") {
+    run_slam("slam wheelchair LMS1xx 50 Hz", device_scenario("wheelchair-outdoor", "", "lms1xx"),
+             "lms1xx", seconds, particles);
+    run_slam("slam helmet UST-10LX 40 Hz",
+             device_scenario("corridor-open", "hokuyo-ust-10lx", "urg"), "urg", seconds, particles);
+  }
+  if (only.empty() || only == "headslam") run_headslam_live(seconds, particles);
+  if (only.empty() || only == "navigate") run_navigate_live(seconds, particles);
   return 0;
 }

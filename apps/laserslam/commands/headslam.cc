@@ -1,4 +1,6 @@
 // laserslam headslam --log LASER.log --imu IMU.log --out DIR: helmet SLAM for a walking person.
+// laserslam headslam --sensor URI --imu IMU.log --out DIR: the same while the scanner runs and
+// an IMU logger writes IMU.log.
 #include <cstdio>
 
 #include "cli.h"
@@ -8,6 +10,8 @@
 #include "laserslam/io/marker_file.h"
 #include "laserslam/pipelines/headslam_outputs.h"
 #include "laserslam/pipelines/headslam_presets.h"
+#include "laserslam/pipelines/live_headslam.h"
+#include "live_slam.h"
 
 namespace laserslam::cli {
 namespace {
@@ -22,7 +26,64 @@ struct HeadSlamArguments {
   std::size_t threads = 0;
   bool quiet = false;
   ConfigArguments config;
+  LiveArguments live;  // --sensor: a live scanner instead of --log
+  double imu_wait_s = 1.0;
 };
+
+// Markers, outputs and the summary line: the same for a log and a live run.
+void finish_headslam(HeadSlamResult& result, const HeadSlamOptions& options,
+                     const HeadSlamArguments& arguments) {
+  std::optional<MarkerErrorReport> report;
+  if (!arguments.markers.empty()) {
+    report = evaluate_headslam_markers(result, read_markers(arguments.markers), arguments.markers);
+  }
+  result.metrics.set("peak_rss_mib", static_cast<double>(peak_rss_kib()) / 1024.0);
+  write_headslam_outputs(arguments.out, result, options, report);
+  if (arguments.quiet) return;
+  std::printf("%zu scans, %zu updates, %zu steps, %.1f s", result.statistics.scans,
+              result.statistics.updates, result.steps.size(), result.metrics.number("wall_time_s"));
+  if (report) {
+    std::printf("; marker error max %.2f m, mean %.2f m, final %.2f m", report->max_error_m,
+                report->mean_error_m, report->final_error_m);
+  }
+  std::printf("; outputs in %s\n", arguments.out.c_str());
+}
+
+// The live front end on the scanner and the growing IMU log, then the back end on what they
+// recorded (OUT/input.clf, OUT/imu.log), as `headslam --log OUT/input.clf --imu OUT/imu.log`.
+void run_live_headslam(const HeadSlamArguments& arguments, const HeadSlamOptions& options) {
+  const OutputDirectory output_directory(arguments.out);
+  const std::filesystem::path out(arguments.out);
+  LiveDevice device(arguments.live, arguments.quiet);
+  GrowingLog imu(arguments.imu);
+  LiveHeadSlamOptions live{arguments.live.live, arguments.imu_wait_s};
+  const LiveHeadSlamStatistics statistics = run_live_headslam(
+      device.source(), imu, options, live, out, out / "input.clf", out / "imu.log",
+      [&](const DeviceEvent& e) { device.console().event(e); },
+      [&](const LiveSlamProgress& p) { device.status("headslam", p); });
+  device.source().close();
+  device.console().finish();
+  if (statistics.scans.processed == 0) {
+    throw CommandFailed(kTaskFailed, device.source().failure().value_or(
+                                         statistics.scans.received == 0
+                                             ? "no scan arrived"
+                                             : "no scan had an IMU sample from " + arguments.imu) +
+                                         " (nothing to map)");
+  }
+  auto laser = open_log((out / "input.clf").string());
+  auto imu_copy = open_log((out / "imu.log").string());
+  HeadSlamOptions back_end = options;
+  back_end.skip_scans_without_imu = true;  // the IMU logger may have stopped before the laser
+  ProgressReporter progress("headslam (back end)", "scans", !arguments.quiet);
+  HeadSlamResult result =
+      run_headslam({laser.get(), imu_copy.get()}, back_end, progress.callback());
+  progress.finish();
+  set_live_metrics(result.metrics, statistics.scans);
+  result.metrics.set("live_imu_samples", statistics.imu_samples);
+  result.metrics.set("live_scans_without_imu", statistics.scans_without_imu);
+  finish_headslam(result, options, arguments);
+  if (device.source().failure()) throw CommandFailed(kTaskFailed, *device.source().failure());
+}
 
 }  // namespace
 
@@ -32,11 +93,16 @@ void add_headslam_command(CLI::App& app) {
       "headslam",
       "Helmet SLAM for a walking person (laser + IMU on the head): map.pgm/yaml/png, "
       "trajectory.tum, markers.csv, marker_errors.png, metrics.json");
-  command->add_option("--log", arguments->log, "Laser log (CARMEN, plain or .gz)")->required();
+  command->add_option("--log", arguments->log, "Laser log (CARMEN, plain or .gz)");
+  arguments->live.add_to(*command);
   command
       ->add_option("--imu", arguments->imu,
-                   "IMU log (CARMEN IMU lines with orientation, plain or .gz)")
+                   "IMU log (CARMEN IMU lines with orientation, plain or .gz); with --sensor a "
+                   "plain log being written (read as it grows)")
       ->required();
+  command->add_option("--imu-wait", arguments->imu_wait_s,
+                      "With --sensor: seconds a scan waits for the IMU log to pass its time "
+                      "(default 1; then it is dropped)");
   command->add_option("--out", arguments->out, "Output folder")->required();
   command->add_option("--markers", arguments->markers,
                       "Surveyed markers: 'id x_m y_m timestamp_s' per pass (or 'id timestamp_s' "
@@ -56,30 +122,20 @@ void add_headslam_command(CLI::App& app) {
     if (particles->count() > 0) options.slam.particles = arguments->particles;
     if (threads->count() > 0) options.slam.threads = arguments->threads;
     options.validate();
+    if (arguments->live.enabled()) {
+      if (!arguments->markers.empty()) read_markers(arguments->markers);  // fails early
+      run_live_headslam(*arguments, options);
+      return;
+    }
+    if (arguments->log.empty()) throw ConfigError("--log", "required (or --sensor URI)");
     auto laser = open_log(arguments->log);
     auto imu = open_log(arguments->imu);
-    std::vector<ReferenceMarker> markers;
-    if (!arguments->markers.empty()) markers = read_markers(arguments->markers);
+    if (!arguments->markers.empty()) read_markers(arguments->markers);  // fails early
     const OutputDirectory output_directory(arguments->out);
     ProgressReporter progress("headslam", "scans", !arguments->quiet);
     HeadSlamResult result = run_headslam({laser.get(), imu.get()}, options, progress.callback());
     progress.finish();
-    std::optional<MarkerErrorReport> report;
-    if (!arguments->markers.empty()) {
-      report = evaluate_headslam_markers(result, markers, arguments->markers);
-    }
-    result.metrics.set("peak_rss_mib", static_cast<double>(peak_rss_kib()) / 1024.0);
-    write_headslam_outputs(arguments->out, result, options, report);
-    if (!arguments->quiet) {
-      std::printf("%zu scans, %zu updates, %zu steps, %.1f s", result.statistics.scans,
-                  result.statistics.updates, result.steps.size(),
-                  result.metrics.number("wall_time_s"));
-      if (report) {
-        std::printf("; marker error max %.2f m, mean %.2f m, final %.2f m", report->max_error_m,
-                    report->mean_error_m, report->final_error_m);
-      }
-      std::printf("; outputs in %s\n", arguments->out.c_str());
-    }
+    finish_headslam(result, options, *arguments);
   });
 }
 

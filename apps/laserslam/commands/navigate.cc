@@ -1,5 +1,6 @@
 // laserslam navigate --scenario wheelchair-outdoor [--goal X,Y] [--seed N] --out DIR: the
-// wheelchair's closed loop (localization → steering → navigation) on the simulator.
+// wheelchair's closed loop (localization → steering → navigation) on the simulator, or with
+// --sensor URI --platform tcp://HOST:PORT on a scanner and a platform channel (a device).
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -7,10 +8,13 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "laserslam/devices/device_error.h"
 #include "laserslam/io/atomic_file.h"
+#include "laserslam/pipelines/device_platform.h"
 #include "laserslam/pipelines/navigation_run.h"
 #include "laserslam/sim/scenarios.h"
 #include "laserslam/sim/worlds.h"
+#include "live_slam.h"
 
 namespace laserslam::cli {
 namespace {
@@ -23,6 +27,8 @@ struct NavigateArguments {
   std::uint64_t seed = 1;
   bool quiet = false;
   ConfigArguments config;
+  LiveArguments live;    // --sensor: the scans from a scanner ...
+  std::string platform;  // ... and the platform channel (both or neither)
 };
 
 std::string format_point(const Eigen::Vector2d& p) {
@@ -66,11 +72,50 @@ void check_reachable(const NavigationSite& site, const NavigationTask& task) {
   throw CommandFailed(kTaskFailed, std::string(describe(check.status)) + ":" + where);
 }
 
+// The closed loop against devices: the platform channel first (its greeting says the clock the
+// scanner must stamp on), then the scanner, recorded to OUT/input.clf with the odometry.
+NavigationRunResult navigate_devices(const NavigateArguments& arguments,
+                                     const ScenarioOptions& scenario, const NavigationSite& site,
+                                     const NavigationTask& task,
+                                     const NavigationRunOptions& options,
+                                     const ProgressCallback& progress) {
+  PlatformLink link(arguments.platform, 5.0);
+  DeviceOptions defaults;
+  defaults.clock = link.hello().clock;
+  LiveDevice device(arguments.live, arguments.quiet, defaults);
+  if (device.options().clock != link.hello().clock) {
+    throw ConfigError("--sensor",
+                      "the platform stamps its odometry on the " +
+                          std::string(link.hello().clock == ScanClock::kHost ? "host" : "device") +
+                          " clock: the scanner must too (leave out clock=)");
+  }
+  // Lock-step: every scan is a control cycle and waits; real time: the newest one is taken.
+  const std::size_t queue = link.hello().lock_step ? 1000 : 1;
+  LiveScanFeed feed(device.source(), std::filesystem::path(arguments.out) / "input.clf", queue,
+                    arguments.live.live.flush_interval_s, arguments.live.live.max_scans);
+  DevicePlatform platform(feed, link, {scenario.laser_mount.planar(), 1.0}, &device.stop(),
+                          [&](const DeviceEvent& e) { device.console().event(e); });
+  NavigationRunResult result = run_navigation(platform, site, task, options, progress);
+  feed.stop();
+  feed.finish();
+  device.source().close();
+  device.console().finish();
+  set_live_metrics(result.metrics, platform.statistics());
+  return result;
+}
+
 void run_navigate(const NavigateArguments& arguments) {
   ScenarioOptions scenario = scenario_defaults(arguments.scenario);
   if (scenario.platform != Platform::kRobot) {
     throw ConfigError("--scenario", "'" + arguments.scenario +
                                         "' is not a robot scenario (try wheelchair-outdoor)");
+  }
+  if (arguments.live.enabled() != !arguments.platform.empty()) {
+    throw ConfigError(arguments.live.enabled() ? "--platform" : "--sensor",
+                      "a device run needs both --sensor and --platform");
+  }
+  if (arguments.live.enabled() && arguments.goal.empty()) {
+    throw ConfigError("--goal", "required with --sensor (the chair is where it is)");
   }
   scenario.seed = arguments.seed;
   NavigationRunOptions options = arguments.config.load(NavigationRunOptions{});
@@ -82,14 +127,24 @@ void run_navigate(const NavigateArguments& arguments) {
   check_reachable(site, task);
   const OutputDirectory output_directory(arguments.out);
   ProgressReporter progress("navigating", "cycles", !arguments.quiet);
-  const NavigationRunResult result =
-      run_navigation(scenario, site, task, options, progress.callback());
+  const NavigationRunResult result = [&] {
+    if (!arguments.live.enabled()) {
+      return run_navigation(scenario, site, task, options, progress.callback());
+    }
+    try {
+      return navigate_devices(arguments, scenario, site, task, options, progress.callback());
+    } catch (const DeviceError& error) {
+      throw CommandFailed(kTaskFailed, error.what());
+    }
+  }();
   progress.finish();
   write_navigation_outputs(arguments.out, result, site);
   if (!arguments.quiet) {
     std::printf("%s -> %s: %s; written to %s\n", format_point(task.start.translation()).c_str(),
                 format_point(task.goal).c_str(), result.summary().c_str(), arguments.out.c_str());
   }
+  // Interrupted (SIGINT/SIGTERM): the outputs of the run so far are written; that is all.
+  if (result.stopped_by == "interrupted") return;
   if (!result.reached) throw CommandFailed(kTaskFailed, "goal not reached: " + result.summary());
 }
 
@@ -116,6 +171,10 @@ void add_navigate_command(CLI::App& app) {
       ->expected(3);
   command->add_option("--seed", arguments->seed, "Seed of the task and every noise source");
   command->add_flag("--quiet", arguments->quiet, "No progress output");
+  arguments->live.add_to(*command, false);
+  command->add_option("--platform", arguments->platform,
+                      "With --sensor: the platform channel, tcp://HOST:PORT (the motor controller "
+                      "that takes the velocity commands and reports odometry; docs/devices.md)");
   arguments->config.add_to(*command);
   command->callback([arguments] { run_navigate(*arguments); });
 }

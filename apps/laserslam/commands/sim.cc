@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
+#include <numbers>
 
 #include "cli.h"
 #include "commands.h"
@@ -29,6 +30,8 @@ struct SimArguments {
   // --serve: the scans in a device's protocol instead of files.
   DeviceEmulationOptions serve;
   std::vector<std::string> faults;
+  std::vector<double> start;  // of the driven robot: X,Y,HEADING_DEG
+  std::string clock = "host";
 };
 
 // `sim --serve`: runs until the scenario ends or SIGINT; prints the URI to connect to first.
@@ -37,12 +40,27 @@ void serve(const SimArguments& arguments, const ScenarioOptions& scenario_option
   for (const auto& assignment : arguments.faults)
     set_option(serve_options.emulator.faults, assignment);
   serve_options.emulator.validate();
-  const ScenarioOptions scenario = scenario_for_device(scenario_options, serve_options.device);
+  if (arguments.clock != "host" && arguments.clock != "device") {
+    throw ConfigError("--clock", "'" + arguments.clock + "' is neither host nor device");
+  }
+  serve_options.clock = arguments.clock == "device" ? ScanClock::kDevice : ScanClock::kHost;
+  if (!arguments.start.empty()) {
+    serve_options.start = Pose2(arguments.start[0], arguments.start[1],
+                                arguments.start[2] * std::numbers::pi / 180.0);
+  }
+  ScenarioOptions scenario = scenario_for_device(scenario_options, serve_options.device);
+  // In lock-step a scan is a control cycle of the scenario, not a sweep of the real device.
+  if (serve_options.lock_step) scenario.laser.scan_rate_hz = scenario_options.laser.scan_rate_hz;
   const std::atomic<bool>& stop = install_stop_signals();
   const EmulatorStatistics statistics =
-      serve_scenario(scenario, serve_options, stop, [&](const std::string& uri) {
+      serve_scenario(scenario, serve_options, stop, [&](const ServedEndpoints& endpoints) {
         std::printf("serving %s as %s at %s\n", scenario.scenario.c_str(),
-                    serve_options.device.c_str(), uri.c_str());
+                    serve_options.device.c_str(), endpoints.device_uri.c_str());
+        if (!endpoints.platform_uri.empty()) {
+          std::printf("platform channel (%s) at %s\n",
+                      serve_options.lock_step ? "lock-step" : "real time",
+                      endpoints.platform_uri.c_str());
+        }
         std::fflush(stdout);
       });
   if (!arguments.quiet) {
@@ -100,6 +118,23 @@ void add_sim_command(CLI::App& app) {
                     "Serve on a pseudo-terminal (a serial device)");
   command->add_option("--time-scale", arguments->serve.emulator.time_scale,
                       "Serve this many times faster than the device (default 1)");
+  command->add_option("--imu-log", arguments->serve.imu_log,
+                      "With --serve: append the scenario's IMU samples to this CARMEN log as they "
+                      "fall due (an IMU logger beside the scanner; for headslam --sensor --imu)");
+  command->add_option("--platform-port", arguments->serve.platform_port,
+                      "With --serve: drive the robot by the velocity commands of a navigator on "
+                      "this TCP port (the platform channel, docs/devices.md; 0: any free port)");
+  command->add_flag("--lock-step", arguments->serve.lock_step,
+                    "With --platform-port: one control cycle per command, in simulated time");
+  command
+      ->add_option("--start", arguments->start,
+                   "With --platform-port: where the robot starts, X,Y,HEADING_DEG (default: the "
+                   "scenario's route start)")
+      ->delimiter(',')
+      ->expected(3);
+  command->add_option("--clock", arguments->clock,
+                      "Time stamps of the IMU log and the platform channel: host (UNIX s, the "
+                      "default) or device (s since the first scan, as ?clock=device)");
   command->add_option("--fault", arguments->faults,
                       "Inject a fault, e.g. --fault drop_after_scans=100 (docs/devices.md; "
                       "repeatable)");

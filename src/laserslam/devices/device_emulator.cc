@@ -35,9 +35,11 @@ EmulatorServer::EmulatorServer(DeviceProtocol& protocol, MeasurementSource& scan
                                EmulatorOptions options)
     : protocol_(&protocol), source_(&scans), options_(options) {}
 
-bool EmulatorServer::advance(double /*now*/) {
+bool EmulatorServer::advance(double now) {
+  tap_due_measurements(now);
   double computing_s = 0.0;
   while (!pending_) {
+    if (ready_ && !ready_()) return false;  // a paced source: nothing yet, not the end
     const double start = steady_seconds();
     auto measurement = source_->next();
     computing_s += steady_seconds() - start;
@@ -45,19 +47,38 @@ bool EmulatorServer::advance(double /*now*/) {
       finished_ = true;
       return false;
     }
-    if (auto* scan = std::get_if<LaserScan>(&*measurement)) pending_ = std::move(*scan);
+    if (auto* scan = std::get_if<LaserScan>(&*measurement)) {
+      pending_ = std::move(*scan);
+    } else if (tap_) {
+      tapped_.push_back(std::move(*measurement));
+    }
   }
   // A simulator slower than the device (a loaded machine, a sanitizer build) slows the device
   // down instead of making its scans late: the time spent computing the scan moves the clock.
-  if (wall_start_s_ >= 0.0 && computing_s > 0.0) {
-    const double late = steady_seconds() - due_time(*pending_);
+  if (wall_start_s_ >= 0.0 && computing_s > 0.0 && !ready_) {
+    const double late = steady_seconds() - due_time(pending_->timestamp_s);
     if (late > 0.0) wall_start_s_ += std::min(late, computing_s);
   }
+  tap_due_measurements(now);
   return true;
 }
 
-double EmulatorServer::due_time(const LaserScan& scan) const {
-  return wall_start_s_ + (scan.timestamp_s - first_scan_s_) / options_.time_scale;
+void EmulatorServer::tap_due_measurements(double now) {
+  while (wall_start_s_ >= 0.0 && !tapped_.empty() &&
+         due_time(timestamp_of(tapped_.front())) <= now) {
+    tap_(tapped_.front(), moment_of(timestamp_of(tapped_.front()), now));
+    tapped_.pop_front();
+  }
+}
+
+double EmulatorServer::due_time(double timestamp_s) const {
+  if (ready_) return wall_start_s_;  // paced by the source: due as soon as it exists
+  return wall_start_s_ + (timestamp_s - first_scan_s_) / options_.time_scale;
+}
+
+DeviceMoment EmulatorServer::moment_of(double timestamp_s, double now) const {
+  const double due = std::min(now, due_time(timestamp_s));
+  return {timestamp_s - first_scan_s_, host_seconds() - (steady_seconds() - due)};
 }
 
 double EmulatorServer::device_time(double now) const {
@@ -73,7 +94,8 @@ void EmulatorServer::start_clock(double now) {
 
 void EmulatorServer::update_latest(double now) {
   // The device measures whether or not anyone listens: due scans become the newest one.
-  while (wall_start_s_ >= 0.0 && advance(now) && (due_time(*pending_) <= now || !has_latest_)) {
+  while (wall_start_s_ >= 0.0 && advance(now) &&
+         (due_time(pending_->timestamp_s) <= now || !has_latest_)) {
     protocol_->set_latest_scan(*pending_, pending_->timestamp_s - first_scan_s_);
     has_latest_ = true;
     pending_.reset();
@@ -96,7 +118,7 @@ void EmulatorServer::write(ByteStream& stream, std::span<const std::uint8_t> byt
 
 bool EmulatorServer::send_due_scans(ByteStream& stream, double now, bool can_drop_link) {
   const EmulatorFaults& faults = options_.faults;
-  while (advance(now) && due_time(*pending_) <= now) {
+  while (advance(now) && due_time(pending_->timestamp_s) <= now) {
     const LaserScan scan = std::move(*pending_);
     pending_.reset();
     const double device_s = scan.timestamp_s - first_scan_s_;
@@ -105,10 +127,12 @@ bool EmulatorServer::send_due_scans(ByteStream& stream, double now, bool can_dro
     const int baud = protocol_->line_baud();
     // Behind by more than kMaxLagS (a slow simulator, a stall): skip to the newest due scan,
     // as a device that measures on would; a busy serial line drops the scans it cannot carry.
-    const bool newer_due = advance(now) && due_time(*pending_) <= now;
-    if ((newer_due && now - due_time(scan) > kMaxLagS) || (baud > 0 && now < next_line_free_s_)) {
+    const bool newer_due = advance(now) && due_time(pending_->timestamp_s) <= now;
+    const bool too_late = !ready_ && now - due_time(scan.timestamp_s) > kMaxLagS;
+    if ((newer_due && too_late) || (baud > 0 && now < next_line_free_s_)) {
       continue;
     }
+    if (tap_) tap_(scan, moment_of(scan.timestamp_s, now));
     std::vector<std::uint8_t> telegram = protocol_->scan_telegram(scan, device_s);
     const std::size_t number = statistics_.scans_sent + 1;
     if (faults.garbage_every > 0 && number % static_cast<std::size_t>(faults.garbage_every) == 0) {

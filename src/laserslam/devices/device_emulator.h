@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <optional>
 #include <span>
@@ -82,12 +83,30 @@ struct EmulatorStatistics {
   std::size_t requests = 0;
 };
 
-// Serves the scans of a MeasurementSource (the simulator; non-scan measurements are skipped)
-// through a DeviceProtocol at the scans' own times: the device clock starts with the first
-// scan, and scans that fall due while no driver listens are lost, as with a real device.
+// When a measurement passes the emulated device: its time on the device's clock (s since the
+// first scan) and the host's (UNIX s) at that moment.
+struct DeviceMoment {
+  double device_s = 0.0;
+  double host_s = 0.0;
+};
+// Sees what the served stream holds besides the telegrams: every non-scan measurement of the
+// source (IMU, odometry, truth) when it falls due, and every scan just before its telegram is
+// written. An IMU logger or a platform's command channel beside the scanner hangs on it.
+using StreamTap = std::function<void(const Measurement&, const DeviceMoment&)>;
+// For a source that moves only when told to (a platform in lock-step with its controller):
+// whether its next measurement can be had now. Such a source is paced by itself: each scan is
+// sent as soon as the source has it, not at its time stamp.
+using SourceReady = std::function<bool()>;
+
+// Serves the scans of a MeasurementSource (the simulator; non-scan measurements go to the tap,
+// if any) through a DeviceProtocol at the scans' own times: the device clock starts with the
+// first scan, and scans that fall due while no driver listens are lost, as with a real device.
 class EmulatorServer {
  public:
   EmulatorServer(DeviceProtocol& protocol, MeasurementSource& scans, EmulatorOptions options);
+
+  void set_tap(StreamTap tap) { tap_ = std::move(tap); }
+  void set_pacing(SourceReady ready) { ready_ = std::move(ready); }
 
   // Computes the first scan before any driver connects (a simulator's first scan can take
   // seconds: worlds and rasters are built then), so that the first driver is not kept waiting.
@@ -110,13 +129,18 @@ class EmulatorServer {
   // Sends the scans due; false when the session ends (drop fault).
   bool send_due_scans(ByteStream& stream, double now, bool can_drop_link);
   void write(ByteStream& stream, std::span<const std::uint8_t> bytes);
-  double due_time(const LaserScan& scan) const;
+  double due_time(double timestamp_s) const;
+  DeviceMoment moment_of(double timestamp_s, double now) const;
+  void tap_due_measurements(double now);
 
   DeviceProtocol* protocol_;
   MeasurementSource* source_;
   EmulatorOptions options_;
   EmulatorStatistics statistics_;
+  StreamTap tap_;
+  SourceReady ready_;
   std::optional<LaserScan> pending_;  // the next scan, not yet due
+  std::deque<Measurement> tapped_;    // non-scan measurements before it, not yet due
   double first_scan_s_ = 0.0;         // its time stamp -> device time 0
   double wall_start_s_ = -1.0;        // steady time of device time 0 (-1: not started)
   double next_line_free_s_ = 0.0;     // serial pacing

@@ -41,6 +41,7 @@ class DeviceSource : public MeasurementSource {
   std::optional<Measurement> next() override;
   std::string name() const override { return device_->name(); }
 
+  // May be called from another thread than the one reading (to end a reading thread).
   void set_end_time(double steady_s) { end_time_s_ = steady_s; }
   const std::optional<std::string>& failure() const { return failure_; }
   const DeviceSourceStatistics& statistics() const { return statistics_; }
@@ -59,7 +60,7 @@ class DeviceSource : public MeasurementSource {
   ReconnectOptions reconnect_;
   DeviceEventCallback events_;
   const std::atomic<bool>* stop_;
-  double end_time_s_ = 0.0;  // 0: none
+  std::atomic<double> end_time_s_{0.0};  // 0: none
   bool running_ = false;
   bool ended_ = false;
   double delay_s_;

@@ -113,8 +113,8 @@ FlaserGeometry flaser_geometry(std::size_t beams) {
   return {-kPi / 2.0, increment};
 }
 
-CarmenReader::CarmenReader(std::string path, CarmenReaderOptions options)
-    : lines_(std::move(path)), options_(options) {
+CarmenReader::CarmenReader(std::string path, CarmenReaderOptions options, bool follow)
+    : lines_(std::move(path), follow), options_(options) {
   options_.validate();
 }
 

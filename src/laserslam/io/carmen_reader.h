@@ -51,7 +51,9 @@ struct CarmenStatistics {
 // TYPE: problem) unless skip_bad_lines is set.
 class CarmenReader : public MeasurementSource {
  public:
-  explicit CarmenReader(std::string path, CarmenReaderOptions options = {});
+  // `follow`: a plain-text log still being written (LineReader's follow mode); next() returns
+  // nullopt at the end of what is complete so far and may be called again later.
+  explicit CarmenReader(std::string path, CarmenReaderOptions options = {}, bool follow = false);
 
   std::optional<Measurement> next() override;
   double fraction_consumed() const override { return lines_.fraction_consumed(); }

@@ -18,8 +18,8 @@ struct LineReader::GzFile {
   }
 };
 
-LineReader::LineReader(std::string path)
-    : path_(std::move(path)), file_(std::make_unique<GzFile>()) {
+LineReader::LineReader(std::string path, bool follow)
+    : path_(std::move(path)), file_(std::make_unique<GzFile>()), follow_(follow) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path_, error)) {
     throw InputError(path_, 0, "", "no such file");
@@ -33,7 +33,8 @@ LineReader::LineReader(std::string path)
 LineReader::~LineReader() = default;
 
 std::optional<std::string_view> LineReader::next_line() {
-  line_.clear();
+  if (!partial_) line_.clear();
+  partial_ = false;
   std::array<char, 8192> chunk{};
   bool got_any = false;
   bool complete = false;
@@ -55,6 +56,12 @@ std::optional<std::string_view> LineReader::next_line() {
     if (detail.rfind(path_ + ": ", 0) == 0) detail = detail.substr(path_.size() + 2);
     throw InputError(path_, line_number_ + 1, "gzip",
                      "compressed data truncated or corrupt (" + detail + ")");
+  }
+  if (follow_ && !complete) {
+    // The writer is not done with this line: keep its start, read on from here next time.
+    gzclearerr(file_->handle);
+    partial_ = true;
+    return std::nullopt;
   }
   if (!got_any) return std::nullopt;
   ++line_number_;

@@ -138,6 +138,9 @@ class HeadSlam {
   HeadSlamResult finish(const std::string& source_name);
 
   std::size_t scans_done() const { return scans_done_; }
+  // The filter, once the first scan started it (live runs write snapshots of its map).
+  const Rbpf* filter() const { return filter_.get(); }
+  double imu_end_s() const { return imu_.empty() ? -1e300 : imu_.last_time_s(); }
 
  private:
   struct PendingScan {

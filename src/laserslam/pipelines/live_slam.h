@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "laserslam/devices/device_source.h"
+#include "laserslam/pipelines/live_scan_feed.h"
+#include "laserslam/pipelines/live_snapshots.h"
 #include "laserslam/pipelines/slam_job.h"
 
 namespace laserslam {
@@ -28,23 +30,7 @@ struct LiveSlamOptions {
   void validate() const;
 };
 
-struct LiveSlamProgress {
-  std::size_t received = 0;
-  std::size_t processed = 0;
-  std::size_t dropped = 0;
-  double map_width_m = 0.0;
-  double map_height_m = 0.0;
-};
-
-struct LiveSlamStatistics {
-  std::size_t received = 0;
-  std::size_t processed = 0;
-  std::size_t dropped = 0;
-  std::size_t snapshots = 0;
-  // Per processed scan: host time from the arrival of its telegram's last byte to its pose.
-  std::vector<double> latencies_s;
-  double wall_s = 0.0;
-};
+using LiveSlamStatistics = LiveStatistics;
 
 // The live front end of `laserslam slam --sensor`: scans from `device` are read in a thread of
 // their own and appended to `recording` (a CARMEN log, valid at every moment) as they arrive;
@@ -58,8 +44,5 @@ LiveSlamStatistics run_live_front_end(DeviceSource& device, const SlamJobOptions
                                       const std::filesystem::path& directory,
                                       const std::filesystem::path& recording,
                                       const std::function<void(const LiveSlamProgress&)>& progress);
-
-// Median and 99th percentile (nearest rank) of `values`; 0 when empty.
-double percentile(std::vector<double> values, double fraction);
 
 }  // namespace laserslam

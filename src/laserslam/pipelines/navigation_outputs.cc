@@ -84,7 +84,7 @@ void write_navigation_outputs(const std::filesystem::path& directory,
   for (const Measurement& measurement : result.log) log.write(measurement);
   log.commit();
   write_tum(directory / "trajectory.tum", result.estimate);
-  write_tum(directory / "truth.tum", result.truth);
+  if (!result.truth.empty()) write_tum(directory / "truth.tum", result.truth);
   write_tum(directory / "odometry.tum", result.odometry);
   write_file_atomically(directory / "plans.json", plans_json(result));
   write_file_atomically(directory / "landmarks.json", landmarks_json(result));

@@ -6,8 +6,10 @@
 #include <sstream>
 
 #include "laserslam/common/validate.h"
+#include "laserslam/devices/device_error.h"
 #include "laserslam/geometry/angle.h"
 #include "laserslam/pipelines/landmark_truth.h"
+#include "laserslam/pipelines/navigation_platform.h"
 #include "laserslam/sim/robot_simulation.h"
 #include "laserslam/sim/scenarios.h"
 
@@ -136,7 +138,9 @@ std::string NavigationRunResult::summary() const {
   text.precision(3);
   text << describe(state);
   if (state == NavigationState::kNoPath) text << ": " << describe(plan_status);
-  if (state == NavigationState::kDriving) text << " (time out)";
+  if (state == NavigationState::kDriving) {
+    text << (stopped_by.empty() ? " (time out)" : " (stopped: " + stopped_by + ")");
+  }
   text << " after " << time_s << " s, driven " << driven_length_m << " m";
   if (shortest_length_m > 0.0) text << " (shortest " << shortest_length_m << " m)";
   text << ", " << collisions << " collisions, " << plans << " plans";
@@ -223,18 +227,17 @@ struct LocalizationErrors {
 // platform's move, localization, then the laser map and (now and then) the planning grid.
 class ClosedLoop {
  public:
-  ClosedLoop(const ScenarioOptions& scenario, const NavigationSite& site,
+  ClosedLoop(NavigationPlatform& platform, RobotStep first, const NavigationSite& site,
              const NavigationTask& task, const NavigationRunOptions& options)
-      : scenario_(scenario),
-        options_(options),
-        platform_(scenario_world(scenario), robot_simulation_options(scenario), task.start,
-                  scenario.start_time_s),
+      : options_(options),
+        platform_(platform),
+        start_time_s_(first.timestamp_s),
         mapper_(options.mapper),
         prior_(prior_planning_grid(site, options)),
         planning_(prior_),
         navigator_(options.navigator, task.goal),
-        step_(platform_.observe()),
-        localizer_(options, task.start, platform_.time_s(), step_.odometry.pose),
+        step_(std::move(first)),
+        localizer_(options, task.start, step_.timestamp_s, step_.odometry.pose),
         estimate_(task.start) {
     result_.task = task;
     mapper_.insert(step_.scan, estimate_ * step_.scan.laser_offset);
@@ -245,27 +248,36 @@ class ClosedLoop {
 
   NavigationRunResult run(const ProgressCallback& progress) {
     while (cycle()) {
-      if (progress && errors_.cycles % 50 == 0) {
-        const double elapsed_s = platform_.time_s() - scenario_.start_time_s;
-        progress({errors_.cycles, 0, std::min(1.0, elapsed_s / options_.max_time_s)});
+      if (progress && cycles_ % 50 == 0) {
+        const double elapsed_s = platform_.time_s() - start_time_s_;
+        progress({cycles_, 0, std::min(1.0, elapsed_s / options_.max_time_s)});
       }
     }
     return finish();
   }
   const LocalizationErrors& errors() const { return errors_; }
+  std::size_t cycles() const { return cycles_; }
 
  private:
-  // One control cycle; false when the navigation has ended (reached, stuck, no path, time out).
+  // One control cycle; false when the navigation has ended (reached, stuck, no path, time out)
+  // or the platform has stopped.
   bool cycle() {
     const NavigationCommand command = navigator_.update(platform_.time_s(), estimate_, step_.scan,
                                                         platform_.speed_mps(), &planning_);
     result_.state = command.state;
     result_.plan_status = command.plan_status;
     if (command.state != NavigationState::kDriving) return false;
-    if (platform_.time_s() - scenario_.start_time_s >= options_.max_time_s) return false;
-    step_ = platform_.step(command.speed_mps, command.turn_rate_radps);
+    if (platform_.time_s() - start_time_s_ >= options_.max_time_s) return false;
+    std::optional<RobotStep> next = platform_.step(command.speed_mps, command.turn_rate_radps);
+    if (!next) {
+      result_.stopped_by = platform_.end_reason();
+      return false;
+    }
+    step_ = std::move(*next);
+    ++cycles_;
     estimate_ = localizer_.update(step_);
-    errors_.add(estimate_, step_.truth.pose);
+    platform_.localized(estimate_);
+    if (platform_.has_truth()) errors_.add(estimate_, step_.truth.pose);
     mapper_.insert(step_.scan, estimate_ * step_.scan.laser_offset);
     if (platform_.time_s() - last_grid_update_s_ >= options_.grid_update_period_s) {
       planning_.reset_obstacles(prior_.obstacle_cells(), mapper_.grid());
@@ -276,17 +288,17 @@ class ClosedLoop {
   }
 
   void record() {
-    result_.truth.push_back({step_.timestamp_s, step_.truth.pose});
+    if (platform_.has_truth()) result_.truth.push_back({step_.timestamp_s, step_.truth.pose});
     result_.estimate.push_back({step_.timestamp_s, estimate_});
     result_.odometry.push_back({step_.timestamp_s, localizer_.dead_reckoning()});
     result_.log.emplace_back(step_.odometry);
-    result_.log.emplace_back(step_.truth);
+    if (platform_.has_truth()) result_.log.emplace_back(step_.truth);
     result_.log.emplace_back(step_.scan);
   }
 
   NavigationRunResult finish() {
     result_.reached = result_.state == NavigationState::kReached;
-    result_.time_s = platform_.time_s() - scenario_.start_time_s;
+    result_.time_s = platform_.time_s() - start_time_s_;
     result_.driven_length_m = platform_.path_length_m();
     result_.collisions = platform_.collisions();
     result_.plans = navigator_.plans();
@@ -296,9 +308,9 @@ class ClosedLoop {
     return std::move(result_);
   }
 
-  const ScenarioOptions& scenario_;
   const NavigationRunOptions& options_;
-  RobotSimulation platform_;
+  NavigationPlatform& platform_;
+  double start_time_s_;
   KnownPoseMapper mapper_;
   const PlanningGrid prior_;
   PlanningGrid planning_;
@@ -307,13 +319,14 @@ class ClosedLoop {
   Localizer localizer_;
   Pose2 estimate_;
   double last_grid_update_s_ = 0.0;
+  std::size_t cycles_ = 0;
   LocalizationErrors errors_;
   NavigationRunResult result_;
 };
 
 void set_run_metrics(NavigationRunResult& result, const ShortestPath& shortest,
-                     const LocalizationErrors& errors, const NavigationRunOptions& options,
-                     double wall_s) {
+                     const ClosedLoop& loop, const NavigationRunOptions& options, double wall_s) {
+  const LocalizationErrors& errors = loop.errors();
   const NavigationTask& task = result.task;
   Metrics& m = result.metrics;
   m.set("reached", result.reached);
@@ -326,7 +339,8 @@ void set_run_metrics(NavigationRunResult& result, const ShortestPath& shortest,
   m.set("goal_x_m", task.goal.x());
   m.set("goal_y_m", task.goal.y());
   m.set("time_s", result.time_s);
-  m.set("cycles", errors.cycles);
+  m.set("cycles", loop.cycles());
+  if (!result.stopped_by.empty()) m.set("stopped_by", result.stopped_by);
   m.set("driven_length_m", result.driven_length_m);
   m.set("collisions", result.collisions);
   m.set("plans", result.plans);
@@ -335,8 +349,9 @@ void set_run_metrics(NavigationRunResult& result, const ShortestPath& shortest,
     if (shortest.length_m > 0.0)
       m.set("path_length_ratio", result.driven_length_m / shortest.length_m);
   }
-  const double final_distance = (result.truth.back().pose.translation() - task.goal).norm();
-  m.set("final_distance_to_goal_m", final_distance);
+  // Without the platform's truth the estimate is all there is.
+  const Trajectory& driven = result.truth.empty() ? result.estimate : result.truth;
+  m.set("final_distance_to_goal_m", (driven.back().pose.translation() - task.goal).norm());
   if (errors.cycles > 0) {
     m.set("localization_rmse_m", std::sqrt(errors.squares / static_cast<double>(errors.cycles)));
     m.set("localization_max_error_m", errors.max_m);
@@ -353,16 +368,27 @@ void set_run_metrics(NavigationRunResult& result, const ShortestPath& shortest,
 NavigationRunResult run_navigation(const ScenarioOptions& scenario, const NavigationSite& site,
                                    const NavigationTask& task, const NavigationRunOptions& options,
                                    const ProgressCallback& progress) {
+  SimulatedPlatform platform(std::make_unique<RobotSimulation>(scenario_world(scenario),
+                                                               robot_simulation_options(scenario),
+                                                               task.start, scenario.start_time_s));
+  return run_navigation(platform, site, task, options, progress);
+}
+
+NavigationRunResult run_navigation(NavigationPlatform& platform, const NavigationSite& site,
+                                   const NavigationTask& task, const NavigationRunOptions& options,
+                                   const ProgressCallback& progress) {
   options.validate();
   const auto wall_start = std::chrono::steady_clock::now();
-  ClosedLoop loop(scenario, site, task, options);
+  std::optional<RobotStep> first = platform.observe();
+  if (!first) throw DeviceError("no first reading from the platform: " + platform.end_reason());
+  ClosedLoop loop(platform, std::move(*first), site, task, options);
   NavigationRunResult result = loop.run(progress);
   const ShortestPath shortest = shortest_path(site, task.start.translation(), task.goal);
   result.shortest_length_m = shortest.length_m;
   result.shortest_waypoints = shortest.waypoints;
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  set_run_metrics(result, shortest, loop.errors(), options, wall_s);
+  set_run_metrics(result, shortest, loop, options, wall_s);
   return result;
 }
 

@@ -112,6 +112,8 @@ std::optional<NavigationTask> random_task(const NavigationSite& site,
 
 struct NavigationRunResult {
   NavigationState state = NavigationState::kDriving;  // kDriving at the end: time out
+  // The platform stopped before the navigation ended: why (interrupted, the link lost).
+  std::string stopped_by;
   PlanStatus plan_status = PlanStatus::kFound;
   NavigationTask task;
   bool reached = false;
@@ -139,6 +141,15 @@ struct NavigationRunResult {
 // Returns whatever happened (reached, stuck, no path, time out, collisions); only bad options
 // or a task starting inside an object throw.
 NavigationRunResult run_navigation(const ScenarioOptions& scenario, const NavigationSite& site,
+                                   const NavigationTask& task, const NavigationRunOptions& options,
+                                   const ProgressCallback& progress = {});
+
+class NavigationPlatform;
+// The same closed loop on any platform: a scanner and a platform channel (device_platform.h)
+// instead of the simulator in this process. Without truth from the platform, the truth-based
+// metrics are left out and the distance to the goal is the estimate's. Throws DeviceError when
+// the platform gives no first reading.
+NavigationRunResult run_navigation(NavigationPlatform& platform, const NavigationSite& site,
                                    const NavigationTask& task, const NavigationRunOptions& options,
                                    const ProgressCallback& progress = {});
 
