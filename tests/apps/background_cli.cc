@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "laserslam/io/log_source.h"
 #include "support/test_support.h"
 
 namespace laserslam::testing {
@@ -103,6 +104,30 @@ std::string BackgroundCli::error_output() const {
   std::stringstream text;
   text << file.rdbuf();
   return text.str();
+}
+
+namespace {
+
+std::string uri_after_at(BackgroundCli& emulator) {
+  const auto line = emulator.read_line(60.0);
+  if (!line) return {};
+  const auto at = line->rfind(" at ");
+  return at == std::string::npos ? std::string() : line->substr(at + 4);
+}
+
+}  // namespace
+
+std::string served_uri(BackgroundCli& emulator) { return uri_after_at(emulator); }
+std::string served_platform_uri(BackgroundCli& emulator) { return uri_after_at(emulator); }
+
+std::vector<LaserScan> read_scans(const std::filesystem::path& path) {
+  std::vector<LaserScan> scans;
+  if (!std::filesystem::exists(path)) return scans;
+  auto source = open_log(path.string());
+  while (auto m = source->next()) {
+    if (auto* scan = std::get_if<LaserScan>(&*m)) scans.push_back(*scan);
+  }
+  return scans;
 }
 
 }  // namespace laserslam::testing

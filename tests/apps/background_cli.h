@@ -1,8 +1,11 @@
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "laserslam/sensors/laser_scan.h"
 
 namespace laserslam::testing {
 
@@ -29,5 +32,13 @@ class BackgroundCli {
   std::string pending_;
   std::optional<int> exit_code_;
 };
+
+// The URI an emulator (`laserslam sim --serve`) prints first: "serving NAME as DEVICE at URI";
+// empty when it printed nothing within 60 s.
+std::string served_uri(BackgroundCli& emulator);
+// The platform channel it prints next with --platform-port: "platform channel (...) at URI".
+std::string served_platform_uri(BackgroundCli& emulator);
+// The scans of a CARMEN log (none when it does not exist yet).
+std::vector<LaserScan> read_scans(const std::filesystem::path& path);
 
 }  // namespace laserslam::testing

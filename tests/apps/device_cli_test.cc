@@ -6,7 +6,6 @@
 #include <thread>
 
 #include "background_cli.h"
-#include "laserslam/io/log_source.h"
 #include "support/test_support.h"
 
 namespace laserslam {
@@ -14,23 +13,8 @@ namespace {
 
 using testing::BackgroundCli;
 
-// "serving NAME as DEVICE at URI" -> URI.
-std::string served_uri(BackgroundCli& emulator) {
-  const auto line = emulator.read_line(60.0);
-  if (!line) return {};
-  const auto at = line->rfind(" at ");
-  return at == std::string::npos ? std::string() : line->substr(at + 4);
-}
-
-std::vector<LaserScan> read_scans(const std::filesystem::path& path) {
-  std::vector<LaserScan> scans;
-  if (!std::filesystem::exists(path)) return scans;
-  auto source = open_log(path.string());
-  while (auto m = source->next()) {
-    if (auto* scan = std::get_if<LaserScan>(&*m)) scans.push_back(*scan);
-  }
-  return scans;
-}
+using testing::read_scans;
+using testing::served_uri;
 
 TEST(DeviceCli, RecordsTheServedLms1xxScans) {
   testing::TemporaryDirectory dir;

@@ -133,7 +133,9 @@ void run_navigate(const NavigateArguments& arguments) {
     }
     try {
       return navigate_devices(arguments, scenario, site, task, options, progress.callback());
-    } catch (const DeviceError& error) {
+    } catch (const DeviceError& error) {  // the platform refused, gone, or no first scan
+      throw CommandFailed(kTaskFailed, error.what());
+    } catch (const ProtocolError& error) {  // not a platform channel
       throw CommandFailed(kTaskFailed, error.what());
     }
   }();

@@ -76,6 +76,11 @@ double EmulatorServer::due_time(double timestamp_s) const {
   return wall_start_s_ + (timestamp_s - first_scan_s_) / options_.time_scale;
 }
 
+double EmulatorServer::send_time(double timestamp_s) const {
+  if (ready_) return due_time(timestamp_s);
+  return due_time(timestamp_s) + protocol_->sweep_delay_s() / options_.time_scale;
+}
+
 DeviceMoment EmulatorServer::moment_of(double timestamp_s, double now) const {
   const double due = std::min(now, due_time(timestamp_s));
   return {timestamp_s - first_scan_s_, host_seconds() - (steady_seconds() - due)};
@@ -118,7 +123,7 @@ void EmulatorServer::write(ByteStream& stream, std::span<const std::uint8_t> byt
 
 bool EmulatorServer::send_due_scans(ByteStream& stream, double now, bool can_drop_link) {
   const EmulatorFaults& faults = options_.faults;
-  while (advance(now) && due_time(pending_->timestamp_s) <= now) {
+  while (advance(now) && send_time(pending_->timestamp_s) <= now) {
     const LaserScan scan = std::move(*pending_);
     pending_.reset();
     const double device_s = scan.timestamp_s - first_scan_s_;
@@ -127,7 +132,7 @@ bool EmulatorServer::send_due_scans(ByteStream& stream, double now, bool can_dro
     const int baud = protocol_->line_baud();
     // Behind by more than kMaxLagS (a slow simulator, a stall): skip to the newest due scan,
     // as a device that measures on would; a busy serial line drops the scans it cannot carry.
-    const bool newer_due = advance(now) && due_time(pending_->timestamp_s) <= now;
+    const bool newer_due = advance(now) && send_time(pending_->timestamp_s) <= now;
     const bool too_late = !ready_ && now - due_time(scan.timestamp_s) > kMaxLagS;
     if ((newer_due && too_late) || (baud > 0 && now < next_line_free_s_)) {
       continue;

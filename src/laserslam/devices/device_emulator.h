@@ -33,6 +33,9 @@ class DeviceProtocol {
   virtual void set_latest_scan(const LaserScan& scan, double device_s) = 0;
   // Serial line rate (bits/s) for pacing, or 0 for a network device.
   virtual int line_baud() const { return 0; }
+  // From a scan's stamp (its first beam) to the moment its telegram leaves: the sweep the
+  // device finishes first, as its driver assumes when it maps the device clock to the host's.
+  virtual double sweep_delay_s() const { return 0.0; }
   // A new connection: forget what the last driver set up (a TCP device keeps its settings, a
   // serial one keeps its line rate; each protocol knows).
   virtual void new_session() {}
@@ -130,6 +133,7 @@ class EmulatorServer {
   bool send_due_scans(ByteStream& stream, double now, bool can_drop_link);
   void write(ByteStream& stream, std::span<const std::uint8_t> bytes);
   double due_time(double timestamp_s) const;
+  double send_time(double timestamp_s) const;
   DeviceMoment moment_of(double timestamp_s, double now) const;
   void tap_due_measurements(double now);
 

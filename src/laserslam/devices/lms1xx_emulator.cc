@@ -59,10 +59,8 @@ LmdScanData Lms1xxEmulator::telegram_of(const LaserScan& scan, double device_s) 
   t.telegram_counter = ++telegram_counter_;
   t.scan_counter = ++scan_counter_;
   t.time_since_startup_us = static_cast<std::uint32_t>(std::llround(device_s * 1e6));
-  // The telegram leaves once the sweep is done (a 270° sector of the 360° rotation).
-  const double period_s = 1.0 / scan_frequency_hz_;
   t.time_of_transmission_us =
-      static_cast<std::uint32_t>(std::llround((device_s + 0.75 * period_s) * 1e6));
+      static_cast<std::uint32_t>(std::llround((device_s + sweep_delay_s()) * 1e6));
   t.scan_frequency_1e2hz = static_cast<std::uint32_t>(std::lround(scan_frequency_hz_ * 100.0));
   t.measurement_frequency_1e2hz =
       static_cast<std::uint32_t>(std::lround(scan.size() * scan_frequency_hz_ / 100.0 / 0.75));

@@ -33,6 +33,8 @@ class Lms1xxEmulator : public DeviceProtocol {
   void set_latest_scan(const LaserScan& scan, double device_s) override;
   void new_session() override;
   bool is_poll(std::span<const std::uint8_t> request) const override;
+  // The telegram leaves once the 270° sector of the 360° rotation is swept.
+  double sweep_delay_s() const override { return 0.75 / scan_frequency_hz_; }
   void corrupt(std::vector<std::uint8_t>& telegram) const override;
   std::vector<std::uint8_t> garbage() const override;
 

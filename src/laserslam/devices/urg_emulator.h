@@ -34,6 +34,8 @@ class UrgEmulator : public DeviceProtocol {
   std::vector<std::uint8_t> scan_telegram(const LaserScan& scan, double device_s) override;
   void set_latest_scan(const LaserScan& scan, double device_s) override;
   bool is_poll(std::span<const std::uint8_t> request) const override;
+  // The scan goes out after the rotation it was measured in (the driver's assumption, too).
+  double sweep_delay_s() const override { return 60.0 / options_.parameters.motor_rpm; }
   void corrupt(std::vector<std::uint8_t>& telegram) const override;
   std::vector<std::uint8_t> garbage() const override;
   void new_session() override;
