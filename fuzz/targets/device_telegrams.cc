@@ -1,6 +1,8 @@
 // Sensor telegram decoders (devices/): byte 0 picks the protocol, the rest is what the device
 // sent. The frame finder runs on the bytes and a whole frame it finds goes to the decoder; the
 // decoders also get the raw bytes (they must take any). ProtocolError is the answer to bad bytes.
+// Protocol 4 is laserslam's platform channel (devices/platform_protocol.h): its line finder, then
+// the line parser.
 #include <string>
 #include <vector>
 
@@ -10,6 +12,7 @@
 #include "laserslam/devices/lmd_scandata.h"
 #include "laserslam/devices/lms200_messages.h"
 #include "laserslam/devices/lms200_telegram.h"
+#include "laserslam/devices/platform_protocol.h"
 #include "laserslam/devices/scip_protocol.h"
 
 namespace laserslam::fuzz {
@@ -66,6 +69,20 @@ void scip(Bytes bytes) {
   });
 }
 
+void platform(Bytes bytes) {
+  const FrameMatch match = find_platform_line(bytes);
+  if (match.status == FrameMatch::Status::kFrame && match.skipped + match.length <= bytes.size()) {
+    const Bytes line = frame_of(bytes, match);
+    decode_or_reject([&] {
+      (void)parse_platform_message(
+          {reinterpret_cast<const char*>(line.data()), line.empty() ? 0 : line.size() - 1});
+    });
+  }
+  decode_or_reject([&] {
+    (void)parse_platform_message({reinterpret_cast<const char*>(bytes.data()), bytes.size()});
+  });
+}
+
 }  // namespace
 
 void write_seeds(SeedWriter& seeds) {
@@ -83,6 +100,15 @@ void write_seeds(SeedWriter& seeds) {
   }
   const std::string scip = encode_scip_scan_request({});
   add(3, std::vector<std::uint8_t>(scip.begin(), scip.end()));
+  for (const PlatformMessage& message :
+       {PlatformMessage(PlatformHello{true, 0.1, ScanClock::kDevice}),
+        PlatformMessage(VelocityCommand{0.5, -0.25}),
+        PlatformMessage(PlatformOdometry{12.3, Pose2(1.5, -2.0, 0.75), 0.8, 0.125}),
+        PlatformMessage(PlatformTruth{12.3, Pose2(1.5, -2.0, 0.75), 1, 4.5}),
+        PlatformMessage(PlatformError{"unknown command"})}) {
+    const std::string line = encode_platform_message(message);
+    add(4, std::vector<std::uint8_t>(line.begin(), line.end()));
+  }
 }
 
 }  // namespace laserslam::fuzz
@@ -91,7 +117,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace laserslam;
   if (size == 0) return 0;
   const std::span<const std::uint8_t> bytes(data + 1, size - 1);
-  switch (data[0] % 4) {
+  switch (data[0] % 5) {
     case 0:
       fuzz::lms200(bytes);
       break;
@@ -101,8 +127,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     case 2:
       fuzz::cola(bytes, ColaFormat::kAscii);
       break;
-    default:
+    case 3:
       fuzz::scip(bytes);
+      break;
+    default:
+      fuzz::platform(bytes);
       break;
   }
   return 0;

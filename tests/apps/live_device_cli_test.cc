@@ -9,10 +9,12 @@
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "background_cli.h"
 #include "laserslam/geometry/angle.h"
+#include "laserslam/io/log_source.h"
 #include "laserslam/io/tum_file.h"
 #include "laserslam/pipelines/device_emulation.h"
 #include "laserslam/pipelines/headslam_presets.h"
@@ -92,11 +94,13 @@ TEST(LiveDeviceCli, HeadslamOnTheUstAndAGrowingImuLogEndsOnSigintLikeAFileRun) {
   const Trajectory truth = served_walk_truth(3, 20.0);
   const Pose2 start = truth.front().pose;  // the surveyed start: the filter's frame is the truth's
   const std::vector<std::string> settings = {
-      "--particles", "10", "--set", "start_x_m=" + number(start.x()), "--set",
-      "start_y_m=" + number(start.y()), "--set", "start_theta_rad=" + number(start.theta())};
+      "--particles", "10",
+      "--set",       "start_x_m=" + number(start.x()),
+      "--set",       "start_y_m=" + number(start.y()),
+      "--set",       "start_theta_rad=" + number(start.theta())};
   const auto live = dir / "live";
-  std::vector<std::string> arguments = {"headslam", "--sensor",      uri + "?clock=device",
-                                        "--imu",    served_imu.string(), "--out",
+  std::vector<std::string> arguments = {"headslam",   "--sensor",          uri + "?clock=device",
+                                        "--imu",      served_imu.string(), "--out",
                                         live.string()};
   arguments.insert(arguments.end(), settings.begin(), settings.end());
   BackgroundCli slam(arguments);
@@ -122,8 +126,13 @@ TEST(LiveDeviceCli, HeadslamOnTheUstAndAGrowingImuLogEndsOnSigintLikeAFileRun) {
   EXPECT_NE(read_text_file(served_imu).find(first_sample), std::string::npos);
 
   // The back end is `headslam --log input.clf --imu imu.log`: the same files.
-  arguments = {"headslam", "--log", (live / "input.clf").string(), "--imu",
-               (live / "imu.log").string(), "--out", (dir / "file").string()};
+  arguments = {"headslam",
+               "--log",
+               (live / "input.clf").string(),
+               "--imu",
+               (live / "imu.log").string(),
+               "--out",
+               (dir / "file").string()};
   arguments.insert(arguments.end(), settings.begin(), settings.end());
   const auto file = run_cli(arguments);
   ASSERT_EQ(file.exit_code, 0) << file.error;
@@ -152,6 +161,65 @@ TEST(LiveDeviceCli, HeadslamOnTheUstAndAGrowingImuLogEndsOnSigintLikeAFileRun) {
             << " m)\n";
 }
 
+// The lines of a text file that start with `prefix`.
+std::vector<std::string> lines_starting(const std::filesystem::path& path,
+                                        const std::string& prefix) {
+  std::vector<std::string> lines;
+  std::istringstream text(read_text_file(path));
+  for (std::string line; std::getline(text, line);) {
+    if (line.rfind(prefix, 0) == 0) lines.push_back(line);
+  }
+  return lines;
+}
+
+TEST(LiveDeviceCli, RecordWithImuMergesTheLoggersSamplesInTimeOrderAndHeadslamReadsTheOneLog) {
+  testing::TemporaryDirectory dir;
+  const auto served_imu = dir / "imu-served.log";
+  BackgroundCli emulator({"sim", "--scenario", "corridor-open", "--laser", "hokuyo-ust-10lx",
+                          "--serve", "urg", "--port", "0", "--seed", "3", "--imu-log",
+                          served_imu.string(), "--clock", "device", "--time-scale", "3"});
+  const std::string uri = served_uri(emulator);
+  ASSERT_EQ(uri.rfind("urg://127.0.0.1:", 0), 0u) << emulator.error_output();
+  const auto recording = dir / "helmet.clf";
+  const auto record =
+      run_cli({"record", "--sensor", uri + "?clock=device", "--imu", served_imu.string(), "--out",
+               recording.string(), "--max-scans", "80", "--quiet"});
+  ASSERT_EQ(record.exit_code, 0) << record.error;
+
+  // Every sample the logger wrote, line for line, from its first up to past the last scan.
+  const auto recorded_imu = lines_starting(recording, "IMU ");
+  const auto served = lines_starting(served_imu, "IMU ");
+  ASSERT_FALSE(recorded_imu.empty());
+  ASSERT_LE(recorded_imu.size(), served.size());
+  EXPECT_TRUE(std::equal(recorded_imu.begin(), recorded_imu.end(), served.begin()));
+  // In time order with the scans: no sample written before a scan is stamped after it, and the
+  // last sample covers the last scan.
+  auto source = open_log(recording.string());
+  std::size_t scans = 0;
+  double newest_imu_s = -1e300;
+  double last_scan_s = 0.0;
+  while (auto m = source->next()) {
+    if (const auto* sample = std::get_if<ImuSample>(&*m)) newest_imu_s = sample->timestamp_s;
+    if (const auto* scan = std::get_if<LaserScan>(&*m)) {
+      EXPECT_LE(newest_imu_s, scan->timestamp_s) << "scan " << scans;
+      last_scan_s = scan->timestamp_s;
+      ++scans;
+    }
+  }
+  EXPECT_EQ(scans, 80u);
+  EXPECT_GE(newest_imu_s, last_scan_s);
+
+  // One log for the helmet: `headslam --log` finds the IMU in it, for every scan.
+  const auto out = dir / "headslam";
+  const auto slam = run_cli({"headslam", "--log", recording.string(), "--out", out.string(),
+                             "--particles", "5", "--quiet"});
+  ASSERT_EQ(slam.exit_code, 0) << slam.error;
+  const auto m = metrics_of(out);
+  EXPECT_EQ(m.at("scans").get<std::size_t>(), 80u);
+  EXPECT_EQ(m.at("scans_without_imu").get<int>(), 0);
+  EXPECT_EQ(read_tum(out / "trajectory.tum").size(), 80u);
+}
+
 // A short seeded task on wheelchair-outdoor, as --start X,Y,DEG and --goal X,Y.
 struct Task {
   std::string start;
@@ -174,8 +242,8 @@ TEST(LiveDeviceCli, NavigateInLockStepThroughTheEmulatorWritesTheInProcessRun) {
   testing::TemporaryDirectory dir;
   const Task task = short_task(2);
   const auto in_process =
-      run_cli({"navigate", "--scenario", "wheelchair-outdoor", "--seed", "2", "--start",
-               task.start, "--goal", task.goal, "--out", (dir / "in-process").string()});
+      run_cli({"navigate", "--scenario", "wheelchair-outdoor", "--seed", "2", "--start", task.start,
+               "--goal", task.goal, "--out", (dir / "in-process").string()});
   ASSERT_EQ(in_process.exit_code, 0) << in_process.error;
 
   BackgroundCli emulator({"sim", "--scenario", "wheelchair-outdoor", "--serve", "lms1xx", "--port",
@@ -185,10 +253,10 @@ TEST(LiveDeviceCli, NavigateInLockStepThroughTheEmulatorWritesTheInProcessRun) {
   const std::string platform = served_platform_uri(emulator);
   ASSERT_EQ(platform.rfind("tcp://127.0.0.1:", 0), 0u) << emulator.error_output();
   const auto out = dir / "device";
-  const auto device = run_cli({"navigate", "--scenario", "wheelchair-outdoor", "--seed", "2",
-                               "--start", task.start, "--goal", task.goal, "--sensor",
-                               uri + "?range_max_m=18", "--platform", platform, "--out",
-                               out.string()});
+  const auto device =
+      run_cli({"navigate", "--scenario", "wheelchair-outdoor", "--seed", "2", "--start", task.start,
+               "--goal", task.goal, "--sensor", uri + "?range_max_m=18", "--platform", platform,
+               "--out", out.string()});
   ASSERT_EQ(device.exit_code, 0) << device.error;
   EXPECT_NE(device.output.find("goal reached"), std::string::npos) << device.output;
   for (const char* output :
@@ -224,8 +292,8 @@ TEST(LiveDeviceCli, NavigateInRealTimeEndsOnSigintWithItsOutputs) {
   ASSERT_EQ(platform.rfind("tcp://127.0.0.1:", 0), 0u) << emulator.error_output();
   const auto out = dir / "live";
   BackgroundCli navigate({"navigate", "--scenario", "wheelchair-outdoor", "--seed", "2", "--start",
-                          task.start, "--goal", task.goal, "--sensor", uri, "--platform",
-                          platform, "--out", out.string(), "--quiet"});
+                          task.start, "--goal", task.goal, "--sensor", uri, "--platform", platform,
+                          "--out", out.string(), "--quiet"});
   wait_for_scans(out / "input.clf", 50);  // one second of the LMS1xx's 50 Hz
   navigate.signal(SIGINT);
   ASSERT_EQ(navigate.wait(60.0), 0) << navigate.error_output();

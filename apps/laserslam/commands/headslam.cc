@@ -95,11 +95,10 @@ void add_headslam_command(CLI::App& app) {
       "trajectory.tum, markers.csv, marker_errors.png, metrics.json");
   command->add_option("--log", arguments->log, "Laser log (CARMEN, plain or .gz)");
   arguments->live.add_to(*command);
-  command
-      ->add_option("--imu", arguments->imu,
-                   "IMU log (CARMEN IMU lines with orientation, plain or .gz); with --sensor a "
-                   "plain log being written (read as it grows)")
-      ->required();
+  command->add_option("--imu", arguments->imu,
+                      "IMU log (CARMEN IMU lines with orientation, plain or .gz; default: the "
+                      "IMU lines of --log, as `record --imu` writes them); with --sensor a plain "
+                      "log being written (read as it grows), required");
   command->add_option("--imu-wait", arguments->imu_wait_s,
                       "With --sensor: seconds a scan waits for the IMU log to pass its time "
                       "(default 1; then it is dropped)");
@@ -123,17 +122,20 @@ void add_headslam_command(CLI::App& app) {
     if (threads->count() > 0) options.slam.threads = arguments->threads;
     options.validate();
     if (arguments->live.enabled()) {
+      if (arguments->imu.empty()) throw ConfigError("--imu", "required with --sensor");
       if (!arguments->markers.empty()) read_markers(arguments->markers);  // fails early
       run_live_headslam(*arguments, options);
       return;
     }
     if (arguments->log.empty()) throw ConfigError("--log", "required (or --sensor URI)");
     auto laser = open_log(arguments->log);
-    auto imu = open_log(arguments->imu);
+    auto imu = arguments->imu.empty() ? nullptr : open_log(arguments->imu);
     if (!arguments->markers.empty()) read_markers(arguments->markers);  // fails early
     const OutputDirectory output_directory(arguments->out);
     ProgressReporter progress("headslam", "scans", !arguments->quiet);
-    HeadSlamResult result = run_headslam({laser.get(), imu.get()}, options, progress.callback());
+    std::vector<MeasurementSource*> sources = {laser.get()};
+    if (imu) sources.push_back(imu.get());  // else the IMU lines are the laser log's
+    HeadSlamResult result = run_headslam(sources, options, progress.callback());
     progress.finish();
     finish_headslam(result, options, *arguments);
   });

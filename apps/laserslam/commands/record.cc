@@ -1,11 +1,13 @@
-// laserslam record --sensor URI --out FILE.clf [--duration S] [--max-scans N]: a live sensor's
-// scans written to a CARMEN log as they arrive.
+// laserslam record --sensor URI [--imu IMU.log] --out FILE.clf [--duration S] [--max-scans N]: a
+// live sensor's scans written to a CARMEN log as they arrive, with the IMU samples an IMU logger
+// writes beside the scanner merged in time order.
 #include <cstdio>
 
 #include "cli.h"
 #include "commands.h"
 #include "laserslam/devices/device_source.h"
 #include "laserslam/io/carmen_log_appender.h"
+#include "laserslam/io/imu_log_follower.h"
 #include "live.h"
 
 namespace laserslam::cli {
@@ -17,29 +19,65 @@ struct RecordArguments {
   double duration_s = 0.0;
   std::size_t max_scans = 0;
   double flush_interval_s = 0.5;
+  std::string imu;  // an IMU logger's CARMEN log, being written
+  double imu_wait_s = 1.0;
   ConfigArguments config;
   bool quiet = false;
 };
 
-void run_record(const RecordArguments& arguments) {
+// The IMU logger's samples up to the end of the recording: read on until the log passes the last
+// scan (or imu_wait_s went by, said on stderr), then everything it holds.
+std::size_t finish_imu(ImuLogFollower& imu, double last_scan_s, const RecordArguments& arguments,
+                       CarmenLogAppender& log, LiveConsole& console) {
+  ImuLogFollower::Rest rest = imu.take_rest(last_scan_s, arguments.imu_wait_s);
+  for (const ImuSample& sample : rest.samples) log.append(sample);
+  if (!rest.covered) {
+    char text[200];
+    std::snprintf(text, sizeof(text),
+                  "%s: the IMU log ends at t = %.3f s, before the last scan "
+                  "at t = %.3f s (waited %.1f s)",
+                  arguments.imu.c_str(), imu.end_s(), last_scan_s, arguments.imu_wait_s);
+    console.event({DeviceEvent::Kind::kWarning, text});
+  }
+  return imu.samples_read();
+}
+
+void check_record_arguments(const RecordArguments& arguments) {
   if (arguments.out.size() >= 5 && arguments.out.substr(arguments.out.size() - 5) == ".mcap") {
     throw ConfigError("--out", "MCAP recording is not available yet: write a .clf (CARMEN) log");
   }
+  if (!arguments.imu.empty() && arguments.imu == arguments.out) {
+    throw ConfigError("--imu", "is the file --out writes");
+  }
+  if (!(arguments.imu_wait_s > 0.0)) throw ConfigError("--imu-wait", "must be positive");
+}
+
+void run_record(const RecordArguments& arguments) {
+  check_record_arguments(arguments);
   const DeviceOptions options = arguments.config.load(DeviceOptions{});
   const SensorUri uri = parse_sensor_uri(arguments.sensor);
   const std::atomic<bool>& stop = install_stop_signals();
   LiveConsole console(!arguments.quiet);
   CarmenLogAppender log(arguments.out, arguments.flush_interval_s);
-  log.comment("recorded by laserslam record --sensor " + arguments.sensor);
+  log.comment("recorded by laserslam record --sensor " + arguments.sensor +
+              (arguments.imu.empty() ? "" : " --imu " + arguments.imu));
+  GrowingLog imu_log(arguments.imu);
+  std::optional<ImuLogFollower> imu;
+  if (!arguments.imu.empty()) imu.emplace(imu_log);
   DeviceSource source(
       open_device(uri, options), options.reconnect,
       [&console](const DeviceEvent& e) { console.event(e); }, &stop);
   const double start = monotonic_seconds();
   if (arguments.duration_s > 0.0) source.set_end_time(start + arguments.duration_s);
   std::size_t scans = 0;
+  double last_scan_s = -1e300;
   while (arguments.max_scans == 0 || scans < arguments.max_scans) {
     auto measurement = source.next();
     if (!measurement) break;
+    last_scan_s = timestamp_of(*measurement);
+    if (imu) {
+      for (const ImuSample& sample : imu->take_until(last_scan_s)) log.append(sample);
+    }
     log.append(*measurement);
     ++scans;
     const double elapsed = monotonic_seconds() - start;
@@ -50,11 +88,13 @@ void run_record(const RecordArguments& arguments) {
     console.status(text);
   }
   source.close();
+  const std::size_t imu_samples = imu ? finish_imu(*imu, last_scan_s, arguments, log, console) : 0;
   log.close();
   console.finish();
   if (!arguments.quiet) {
-    std::printf("%zu scans from %s written to %s\n", scans, arguments.sensor.c_str(),
-                arguments.out.c_str());
+    std::printf("%zu scans from %s", scans, arguments.sensor.c_str());
+    if (imu) std::printf(" and %zu IMU samples from %s", imu_samples, arguments.imu.c_str());
+    std::printf(" written to %s\n", arguments.out.c_str());
   }
   if (source.failure()) {
     throw CommandFailed(kTaskFailed, *source.failure() + " (the " + std::to_string(scans) +
@@ -74,6 +114,12 @@ void add_record_command(CLI::App& app) {
                    "urg:///dev/TTY or urg://HOST[:PORT] (docs/devices.md)")
       ->required();
   command->add_option("--out", arguments->out, "Log file to write (.clf)")->required();
+  command->add_option("--imu", arguments->imu,
+                      "An IMU logger's CARMEN log while it is being written (plain text, read as "
+                      "it grows): its IMU samples go into --out in time order with the scans");
+  command->add_option("--imu-wait", arguments->imu_wait_s,
+                      "With --imu: seconds to wait at the end for the IMU log to pass the last "
+                      "scan (default 1)");
   command->add_option("--duration", arguments->duration_s, "Stop after this many seconds");
   command->add_option("--max-scans", arguments->max_scans, "Stop after this many scans");
   command->add_option("--flush-interval", arguments->flush_interval_s,

@@ -74,6 +74,18 @@ std::string presets_text() {
   return text;
 }
 
+// --laser: the scenario's laser replaced by a preset, keeping the scenario's scan rate (e.g. the
+// wheelchair logs at its control-cycle rate).
+void apply_laser_preset(const std::string& name, ScenarioOptions& options) {
+  const auto preset = laser_model_preset(name);
+  if (!preset) {
+    throw ConfigError("--laser", "unknown laser '" + name + "' (known: " + presets_text() + ")");
+  }
+  const double rate = options.laser.scan_rate_hz;
+  options.laser = *preset;
+  options.laser.scan_rate_hz = rate;
+}
+
 // A --config file is either a plain options file or a scenario.yaml (its `options` section).
 void load_config(const std::string& path, ScenarioOptions& options) {
   YAML::Node root = load_yaml_file(path);
@@ -87,6 +99,39 @@ void load_config(const std::string& path, ScenarioOptions& options) {
     root = root["options"];
   }
   apply_options_yaml(root, options, path);
+}
+
+// The --serve options: the device emulator and the streams beside it (docs/devices.md).
+void add_serve_options(CLI::App& command, SimArguments& arguments) {
+  command.add_option("--serve", arguments.serve.device,
+                     "Serve the scans live in a device's protocol instead: lms1xx (TCP), lms200 "
+                     "(pseudo-terminal), urg (pseudo-terminal; UST over TCP)");
+  command.add_option("--port", arguments.serve.port,
+                     "TCP port for --serve (default the device's: 2111, 10940; 0 any free)");
+  command.add_flag("--pty", arguments.serve.pseudo_terminal,
+                   "Serve on a pseudo-terminal (a serial device)");
+  command.add_option("--time-scale", arguments.serve.emulator.time_scale,
+                     "Serve this many times faster than the device (default 1)");
+  command.add_option("--imu-log", arguments.serve.imu_log,
+                     "With --serve: append the scenario's IMU samples to this CARMEN log as they "
+                     "fall due (an IMU logger beside the scanner; for headslam --sensor --imu)");
+  command.add_option("--platform-port", arguments.serve.platform_port,
+                     "With --serve: drive the robot by the velocity commands of a navigator on "
+                     "this TCP port (the platform channel, docs/devices.md; 0: any free port)");
+  command.add_flag("--lock-step", arguments.serve.lock_step,
+                   "With --platform-port: one control cycle per command, in simulated time");
+  command
+      .add_option("--start", arguments.start,
+                  "With --platform-port: where the robot starts, X,Y,HEADING_DEG (default: the "
+                  "scenario's route start)")
+      ->delimiter(',')
+      ->expected(3);
+  command.add_option("--clock", arguments.clock,
+                     "Time stamps of the IMU log and the platform channel: host (UNIX s, the "
+                     "default) or device (s since the first scan, as ?clock=device)");
+  command.add_option("--fault", arguments.faults,
+                     "Inject a fault, e.g. --fault drop_after_scans=100 (docs/devices.md; "
+                     "repeatable)");
 }
 
 }  // namespace
@@ -109,35 +154,7 @@ void add_sim_command(CLI::App& app) {
       ->add_option("--scenario", arguments->scenario, "Scenario name (see 'laserslam scenarios')")
       ->required();
   command->add_option("--out", arguments->out, "Output folder (not with --serve)");
-  command->add_option("--serve", arguments->serve.device,
-                      "Serve the scans live in a device's protocol instead: lms1xx (TCP), lms200 "
-                      "(pseudo-terminal), urg (pseudo-terminal; UST over TCP)");
-  command->add_option("--port", arguments->serve.port,
-                      "TCP port for --serve (default the device's: 2111, 10940; 0 any free)");
-  command->add_flag("--pty", arguments->serve.pseudo_terminal,
-                    "Serve on a pseudo-terminal (a serial device)");
-  command->add_option("--time-scale", arguments->serve.emulator.time_scale,
-                      "Serve this many times faster than the device (default 1)");
-  command->add_option("--imu-log", arguments->serve.imu_log,
-                      "With --serve: append the scenario's IMU samples to this CARMEN log as they "
-                      "fall due (an IMU logger beside the scanner; for headslam --sensor --imu)");
-  command->add_option("--platform-port", arguments->serve.platform_port,
-                      "With --serve: drive the robot by the velocity commands of a navigator on "
-                      "this TCP port (the platform channel, docs/devices.md; 0: any free port)");
-  command->add_flag("--lock-step", arguments->serve.lock_step,
-                    "With --platform-port: one control cycle per command, in simulated time");
-  command
-      ->add_option("--start", arguments->start,
-                   "With --platform-port: where the robot starts, X,Y,HEADING_DEG (default: the "
-                   "scenario's route start)")
-      ->delimiter(',')
-      ->expected(3);
-  command->add_option("--clock", arguments->clock,
-                      "Time stamps of the IMU log and the platform channel: host (UNIX s, the "
-                      "default) or device (s since the first scan, as ?clock=device)");
-  command->add_option("--fault", arguments->faults,
-                      "Inject a fault, e.g. --fault drop_after_scans=100 (docs/devices.md; "
-                      "repeatable)");
+  add_serve_options(*command, *arguments);
   CLI::Option* seed =
       command->add_option("--seed", arguments->seed, "Seed of every noise source (default 1)");
   command->add_option("--laser", arguments->laser,
@@ -154,16 +171,7 @@ void add_sim_command(CLI::App& app) {
                     "Print the scenario's options as YAML and exit");
   command->callback([arguments, seed] {
     ScenarioOptions options = scenario_defaults(arguments->scenario);
-    if (!arguments->laser.empty()) {
-      const auto preset = laser_model_preset(arguments->laser);
-      if (!preset)
-        throw ConfigError(
-            "--laser", "unknown laser '" + arguments->laser + "' (known: " + presets_text() + ")");
-      // Keep the scenario's scan rate (e.g. the wheelchair logs at its control-cycle rate).
-      const double rate = options.laser.scan_rate_hz;
-      options.laser = *preset;
-      options.laser.scan_rate_hz = rate;
-    }
+    if (!arguments->laser.empty()) apply_laser_preset(arguments->laser, options);
     if (!arguments->config_file.empty()) load_config(arguments->config_file, options);
     for (const auto& assignment : arguments->overrides) set_option(options, assignment);
     if (seed->count() > 0) options.seed = arguments->seed;
