@@ -7,7 +7,10 @@
 // served by the emulators from the simulator in this process, the live front end on the other
 // side. One line per configuration:
 //
-//   live_latency_runner [--seconds S] [--particles N] [--only slam|headslam|navigate]
+//   live_latency_runner [--seconds S] [--particles N] [--queue N] [--only slam|headslam|navigate]
+//
+// --queue: how many scans may wait for the estimator (live.queue_scans, default 1) before the
+// oldest is dropped; a deeper queue absorbs the filter's costly update scans at some latency.
 //
 // On a shared machine the wall-clock latencies and drop counts are "under load" figures; the
 // CPU time per processed scan (driver, recording, estimator; the emulator's thread apart) is the
@@ -15,6 +18,7 @@
 #include <sys/resource.h>
 #include <time.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstring>
@@ -46,6 +50,24 @@ double thread_cpu_seconds() {
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return t.tv_sec + t.tv_nsec / 1e9;
 }
+
+// The process CPU time between consecutive processed scans (called once per processed scan, from
+// the live loop's progress callback): what one scan costs the driver, the recording and the
+// filter with its worker threads, independent of how many other processes share the cores (time
+// spent waiting costs none). The emulator's thread, in this process too, adds its ~0.5 ms.
+class ScanCpuMeter {
+ public:
+  void scan_done() {
+    const double now = cpu_seconds();
+    if (last_s_ >= 0.0) costs_s_.push_back(now - last_s_);
+    last_s_ = now;
+  }
+  const std::vector<double>& costs_s() const { return costs_s_; }
+
+ private:
+  double last_s_ = -1.0;
+  std::vector<double> costs_s_;
+};
 
 // An emulator in a thread of its own, until stopped.
 class Emulator {
@@ -95,13 +117,20 @@ ScenarioOptions device_scenario(const std::string& name, const std::string& lase
   return scenario_for_device(scenario, device);
 }
 
-void report(const std::string& label, const LiveStatistics& s, double cpu_s, double emulator_s) {
+void report(const std::string& label, const LiveStatistics& s, double cpu_s, double emulator_s,
+            const ScanCpuMeter* meter = nullptr) {
   std::printf(
       "%-34s received %5zu processed %5zu dropped %4zu  latency median %6.1f ms p99 %6.1f ms  "
       "wall %.1f s  CPU %.1f s (%.2f ms per processed scan; emulator %.1f s apart)\n",
       label.c_str(), s.received, s.processed, s.dropped, 1e3 * percentile(s.latencies_s, 0.5),
       1e3 * percentile(s.latencies_s, 0.99), s.wall_s, cpu_s,
       s.processed ? 1e3 * cpu_s / static_cast<double>(s.processed) : 0.0, emulator_s);
+  if (meter != nullptr && !meter->costs_s().empty()) {
+    const auto& costs = meter->costs_s();
+    std::printf("  CPU per processed scan: median %.1f ms, p99 %.1f ms, max %.1f ms\n",
+                1e3 * percentile(costs, 0.5), 1e3 * percentile(costs, 0.99),
+                1e3 * *std::max_element(costs.begin(), costs.end()));
+  }
   std::fflush(stdout);
 }
 
@@ -113,7 +142,7 @@ std::filesystem::path scratch(const std::string& name) {
 }
 
 void run_slam(const std::string& label, const ScenarioOptions& scenario, const std::string& device,
-              double seconds, std::size_t particles) {
+              double seconds, std::size_t particles, std::size_t queue) {
   DeviceEmulationOptions serve;
   serve.device = device;
   serve.port = 0;
@@ -127,17 +156,20 @@ void run_slam(const std::string& label, const ScenarioOptions& scenario, const s
   slam.slam.motion_source = MotionSource::kNone;
   LiveSlamOptions live;
   live.snapshot_interval_s = 0.0;
+  live.queue_scans = queue;
   const auto directory = scratch(device);
+  ScanCpuMeter meter;
   const double cpu_before = cpu_seconds();
   const LiveStatistics statistics =
-      run_live_front_end(source, slam, live, directory, directory / "input.clf", {});
+      run_live_front_end(source, slam, live, directory, directory / "input.clf",
+                         [&](const LiveSlamProgress&) { meter.scan_done(); });
   source.close();
   const double emulator_cpu = emulator.stop();
-  report(label, statistics, cpu_seconds() - cpu_before - emulator_cpu, emulator_cpu);
+  report(label, statistics, cpu_seconds() - cpu_before - emulator_cpu, emulator_cpu, &meter);
   std::filesystem::remove_all(directory);
 }
 
-void run_headslam_live(double seconds, std::size_t particles) {
+void run_headslam_live(double seconds, std::size_t particles, std::size_t queue) {
   const auto directory = scratch("headslam");
   DeviceEmulationOptions serve;
   serve.device = "urg";
@@ -152,14 +184,19 @@ void run_headslam_live(double seconds, std::size_t particles) {
   head.slam.particles = particles;
   LiveHeadSlamOptions live;
   live.live.snapshot_interval_s = 0.0;
+  live.live.queue_scans = queue;
   GrowingLog imu(serve.imu_log);
+  ScanCpuMeter meter;
   const double cpu_before = cpu_seconds();
   const LiveHeadSlamStatistics statistics = run_live_headslam(
-      source, imu, head, live, directory, directory / "input.clf", directory / "imu.log", {}, {});
+      source, imu, head, live, directory, directory / "input.clf", directory / "imu.log", {},
+      [&](const LiveSlamProgress&) { meter.scan_done(); });
   source.close();
   const double emulator_cpu = emulator.stop();
   report("headslam helmet UST-10LX 40 Hz+IMU", statistics.scans,
-         cpu_seconds() - cpu_before - emulator_cpu, emulator_cpu);
+         cpu_seconds() - cpu_before - emulator_cpu, emulator_cpu, &meter);
+  std::printf("  (of the dropped: %zu without an IMU sample in time; %zu IMU samples read)\n",
+              statistics.scans_without_imu, statistics.imu_samples);
   std::filesystem::remove_all(directory);
 }
 
@@ -202,21 +239,25 @@ void run_navigate_live(double seconds, std::size_t particles) {
 int main(int argc, char** argv) {
   double seconds = 20.0;
   std::size_t particles = 30;
+  std::size_t queue = 1;
   std::string only;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (std::strcmp(argv[i], "--seconds") == 0) seconds = std::atof(argv[i + 1]);
     if (std::strcmp(argv[i], "--particles") == 0) particles = std::stoul(argv[i + 1]);
     if (std::strcmp(argv[i], "--only") == 0) only = argv[i + 1];
+    if (std::strcmp(argv[i], "--queue") == 0) queue = std::stoul(argv[i + 1]);
   }
-  std::printf("live processing on device streams, %zu particles, %.0f s per configuration\n",
-              particles, seconds);
+  std::printf(
+      "live processing on device streams, %zu particles, queue %zu, %.0f s per configuration\n",
+      particles, queue, seconds);
   if (only.empty() || only == "slam") {
     run_slam("slam wheelchair LMS1xx 50 Hz", device_scenario("wheelchair-outdoor", "", "lms1xx"),
-             "lms1xx", seconds, particles);
+             "lms1xx", seconds, particles, queue);
     run_slam("slam helmet UST-10LX 40 Hz",
-             device_scenario("corridor-open", "hokuyo-ust-10lx", "urg"), "urg", seconds, particles);
+             device_scenario("corridor-open", "hokuyo-ust-10lx", "urg"), "urg", seconds, particles,
+             queue);
   }
-  if (only.empty() || only == "headslam") run_headslam_live(seconds, particles);
+  if (only.empty() || only == "headslam") run_headslam_live(seconds, particles, queue);
   if (only.empty() || only == "navigate") run_navigate_live(seconds, particles);
   return 0;
 }
