@@ -17,6 +17,10 @@ void LiveArguments::add_to(CLI::App& command, bool snapshots) {
   if (snapshots) {
     command.add_option("--snapshot-interval", live.snapshot_interval_s,
                        "With --sensor: seconds between map snapshots (snapshot.pgm/yaml/png)");
+    // navigate takes no such options: its control loop takes the newest scan each cycle.
+    command.add_option("--queue", live.queue_scans,
+                       "With --sensor: scans that may wait for the filter before the oldest is "
+                       "dropped (default 1; more absorbs its costly update scans, at latency)");
   }
   command.add_option("--device-set", device_overrides,
                      "With --sensor: a device option, e.g. --device-set reconnect.max_attempts=3");

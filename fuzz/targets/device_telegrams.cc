@@ -103,7 +103,7 @@ void write_seeds(SeedWriter& seeds) {
   for (const PlatformMessage& message :
        {PlatformMessage(PlatformHello{true, 0.1, ScanClock::kDevice}),
         PlatformMessage(VelocityCommand{0.5, -0.25}),
-        PlatformMessage(PlatformOdometry{12.3, Pose2(1.5, -2.0, 0.75), 0.8, 0.125}),
+        PlatformMessage(Odometry{12.3, Pose2(1.5, -2.0, 0.75), 0.8, 0.125}),
         PlatformMessage(PlatformTruth{12.3, Pose2(1.5, -2.0, 0.75), 1, 4.5}),
         PlatformMessage(PlatformError{"unknown command"})}) {
     const std::string line = encode_platform_message(message);

@@ -22,7 +22,7 @@ TEST(PlatformProtocol, MessagesAreTheDocumentedLines) {
   EXPECT_EQ(encode_platform_message(PlatformHello{false, 0.02, ScanClock::kHost}),
             "HELLO laserslam-platform 1 realtime 0.02 host\n");
   EXPECT_EQ(encode_platform_message(VelocityCommand{0.5, -0.25}), "VEL 0.5 -0.25\n");
-  EXPECT_EQ(encode_platform_message(PlatformOdometry{12.3, Pose2(1.5, -2.0, 0.75), 0.8, 0.125}),
+  EXPECT_EQ(encode_platform_message(Odometry{12.3, Pose2(1.5, -2.0, 0.75), 0.8, 0.125}),
             "ODOM 12.3 1.5 -2 0.75 0.8 0.125\n");
   EXPECT_EQ(encode_platform_message(PlatformTruth{12.3, Pose2(1.5, -2.0, 0.75), 2, 17.25}),
             "TRUTH 12.3 1.5 -2 0.75 2 17.25\n");
@@ -32,14 +32,14 @@ TEST(PlatformProtocol, MessagesAreTheDocumentedLines) {
 TEST(PlatformProtocol, LinesParseBackExactly) {
   // Shortest round-trip numbers: a pose goes through the channel without losing a bit.
   const Pose2 pose(30.123456789012345, -7.000000000000001, 3.0e-17);
-  std::string line = encode_platform_message(PlatformOdometry{0.1, pose, 1.0 / 3.0, -2.0 / 7.0});
+  std::string line = encode_platform_message(Odometry{0.1, pose, 1.0 / 3.0, -2.0 / 7.0});
   line.pop_back();  // the LF
-  const auto odometry = std::get<PlatformOdometry>(parse_platform_message(line));
+  const auto odometry = std::get<Odometry>(parse_platform_message(line));
   EXPECT_EQ(odometry.pose.x(), pose.x());
   EXPECT_EQ(odometry.pose.y(), pose.y());
   EXPECT_EQ(odometry.pose.theta(), pose.theta());
-  EXPECT_EQ(odometry.speed_mps, 1.0 / 3.0);
-  EXPECT_EQ(odometry.turn_rate_radps, -2.0 / 7.0);
+  EXPECT_EQ(odometry.translational_velocity_mps, 1.0 / 3.0);
+  EXPECT_EQ(odometry.rotational_velocity_radps, -2.0 / 7.0);
   const auto hello = std::get<PlatformHello>(
       parse_platform_message("HELLO laserslam-platform 1 realtime 0.02 host\r"));
   EXPECT_FALSE(hello.lock_step);
@@ -98,11 +98,11 @@ TEST(PlatformChannel, CommandsReachTheServerAndOdometryTheClient) {
   EXPECT_DOUBLE_EQ(server.take_command()->speed_mps, 0.7);  // in the order sent
   EXPECT_DOUBLE_EQ(server.take_command()->turn_rate_radps, 0.2);
   EXPECT_FALSE(server.take_command());
-  server.send({PlatformOdometry{0.1, Pose2(1, 2, 0.5), 0.7, -0.1},
+  server.send({Odometry{0.1, Pose2(1, 2, 0.5), 0.7, -0.1},
                PlatformTruth{0.1, Pose2(1.1, 2, 0.5), 0, 0.07}});
   const auto odometry = link.next(2.0);
   ASSERT_TRUE(odometry);
-  EXPECT_DOUBLE_EQ(std::get<PlatformOdometry>(*odometry).pose.y(), 2.0);
+  EXPECT_DOUBLE_EQ(std::get<Odometry>(*odometry).pose.y(), 2.0);
   const auto truth = link.next(2.0);
   ASSERT_TRUE(truth);
   EXPECT_DOUBLE_EQ(std::get<PlatformTruth>(*truth).pose.x(), 1.1);

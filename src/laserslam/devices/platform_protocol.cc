@@ -95,10 +95,11 @@ std::string encode_platform_message(const PlatformMessage& message) {
            (hello->clock == ScanClock::kHost ? " host" : " device");
   } else if (const auto* command = std::get_if<VelocityCommand>(&message)) {
     line = "VEL " + number(command->speed_mps) + " " + number(command->turn_rate_radps);
-  } else if (const auto* odometry = std::get_if<PlatformOdometry>(&message)) {
+  } else if (const auto* odometry = std::get_if<Odometry>(&message)) {
     line = "ODOM " + number(odometry->timestamp_s) + " " + number(odometry->pose.x()) + " " +
            number(odometry->pose.y()) + " " + number(odometry->pose.theta()) + " " +
-           number(odometry->speed_mps) + " " + number(odometry->turn_rate_radps);
+           number(odometry->translational_velocity_mps) + " " +
+           number(odometry->rotational_velocity_radps);
   } else if (const auto* truth = std::get_if<PlatformTruth>(&message)) {
     line = "TRUTH " + number(truth->timestamp_s) + " " + number(truth->pose.x()) + " " +
            number(truth->pose.y()) + " " + number(truth->pose.theta()) + " " +
@@ -121,8 +122,7 @@ PlatformMessage parse_platform_message(std::string_view line) {
   }
   if (type == "ODOM") {
     const Fields f(line, 7);
-    return PlatformOdometry{f.real(1), Pose2(f.real(2), f.real(3), f.real(4)), f.real(5),
-                            f.real(6)};
+    return Odometry{f.real(1), Pose2(f.real(2), f.real(3), f.real(4)), f.real(5), f.real(6)};
   }
   if (type == "TRUTH") {
     const Fields f(line, 7);

@@ -26,6 +26,7 @@
 #include "laserslam/devices/device_options.h"
 #include "laserslam/devices/telegram_reader.h"
 #include "laserslam/geometry/pose2.h"
+#include "laserslam/sensors/odometry.h"
 
 namespace laserslam {
 
@@ -40,13 +41,8 @@ struct VelocityCommand {
   double turn_rate_radps = 0.0;
 };
 
-struct PlatformOdometry {
-  double timestamp_s = 0.0;
-  Pose2 pose;
-  double speed_mps = 0.0;
-  double turn_rate_radps = 0.0;
-};
-
+// ODOM is the platform's wheel odometry (sensors/odometry.h): pose in the odometry frame, the
+// measured speed and turn rate.
 struct PlatformTruth {
   double timestamp_s = 0.0;
   Pose2 pose;
@@ -59,7 +55,7 @@ struct PlatformError {
 };
 
 using PlatformMessage =
-    std::variant<PlatformHello, VelocityCommand, PlatformOdometry, PlatformTruth, PlatformError>;
+    std::variant<PlatformHello, VelocityCommand, Odometry, PlatformTruth, PlatformError>;
 
 // One line, LF included.
 std::string encode_platform_message(const PlatformMessage& message);

@@ -53,7 +53,7 @@ void CommandedRobot::report(const Measurement& measurement, const DeviceMoment& 
   const double t = options_.clock == ScanClock::kDevice
                        ? static_cast<double>(std::llround(moment.device_s * 1e6)) / 1e6
                        : moment.host_s;
-  server_->send({PlatformOdometry{t, s.odometry, s.speed_mps, s.turn_rate_radps},
+  server_->send({Odometry{t, s.odometry, s.speed_mps, s.turn_rate_radps},
                  PlatformTruth{t, s.truth, s.collisions, s.path_length_m}});
   steps_.pop_front();
 }

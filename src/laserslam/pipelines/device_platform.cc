@@ -61,7 +61,7 @@ bool DevicePlatform::read_platform_until(double t) {
     if (!reached && left <= 0.0) return false;
     auto message = link_->next(left);
     if (!message) return reached;
-    if (auto* odometry = std::get_if<PlatformOdometry>(&*message)) {
+    if (auto* odometry = std::get_if<Odometry>(&*message)) {
       odometry_.push_back(*odometry);
       if (odometry_.size() > kKeptMessages) odometry_.pop_front();
       reached = reached || odometry->timestamp_s >= t - slack;
@@ -127,7 +127,8 @@ std::optional<RobotStep> DevicePlatform::next_reading() {
       step.scan.laser_offset = options_.laser_mount;
       step.scan.odometry_pose = odometry->pose;
       step.scan.laser_pose = odometry->pose * options_.laser_mount;
-      step.odometry = {t, odometry->pose, odometry->speed_mps, odometry->turn_rate_radps};
+      step.odometry = *odometry;
+      step.odometry.timestamp_s = t;  // paired with the scan
       if (const auto truth = nearest(truth_, t)) {
         has_truth_ = true;
         step.truth = {t, truth->pose, odometry->pose};
@@ -138,7 +139,7 @@ std::optional<RobotStep> DevicePlatform::next_reading() {
       }
       feed_->record(step.odometry);
       time_s_ = t;
-      speed_mps_ = odometry->speed_mps;
+      speed_mps_ = odometry->translational_velocity_mps;
       last_arrival_s_ = arrival->arrival_s;
       ++processed_;
       return step;

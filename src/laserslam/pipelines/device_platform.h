@@ -56,7 +56,7 @@ class DevicePlatform : public NavigationPlatform {
   DevicePlatformOptions options_;
   const std::atomic<bool>* stop_;
   DeviceEventCallback events_;
-  std::deque<PlatformOdometry> odometry_;
+  std::deque<Odometry> odometry_;
   std::deque<PlatformTruth> truth_;
   double time_s_ = 0.0;
   double speed_mps_ = 0.0;
