@@ -71,6 +71,11 @@ TEST(PlatformProtocol, BadLinesSayWhatIsWrong) {
             std::string::npos);
   EXPECT_NE(error_of("HELLO laserslam-platform 1 lockstep 0 device").find("period"),
             std::string::npos);
+  // A control byte (here the next line's LF, as the fuzz target found) is named, never quoted:
+  // the message stays one line.
+  const std::string control = error_of("HELLO laserslam-platform 1 lockstep 0.1 device\nVEL");
+  EXPECT_EQ(control, "platform: control byte 0x0a at column 47 of a line");
+  EXPECT_NE(error_of("ERR \x1b[2J").find("control byte 0x1b at column 5"), std::string::npos);
 }
 
 TEST(PlatformProtocol, LineFinderWaitsForTheEndOfLineAndRejectsEndlessLines) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "laserslam/devices/device_error.h"
@@ -113,6 +114,17 @@ std::string encode_platform_message(const PlatformMessage& message) {
 
 PlatformMessage parse_platform_message(std::string_view line) {
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  // Text only: a control byte (a second line, a terminal escape) never reaches a message.
+  const auto control = std::find_if(line.begin(), line.end(), [](char c) {
+    return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+  });
+  if (control != line.end()) {
+    char text[80];
+    std::snprintf(text, sizeof(text), "platform: control byte 0x%02x at column %zu of a line",
+                  static_cast<unsigned>(static_cast<unsigned char>(*control)),
+                  static_cast<std::size_t>(control - line.begin()) + 1);
+    throw ProtocolError(text);
+  }
   const std::string_view type = line.substr(0, line.find(' '));
   if (type == "ERR") return PlatformError{std::string(line.substr(std::min(line.size(), 4ul)))};
   if (type == "HELLO") return parse_hello(Fields(line, 6));

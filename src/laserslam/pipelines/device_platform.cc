@@ -20,7 +20,7 @@ std::string seconds(double t) {
 }  // namespace
 
 DevicePlatform::DevicePlatform(LiveScanFeed& feed, PlatformLink& link,
-                               DevicePlatformOptions options, const std::atomic<bool>* stop,
+                               const DevicePlatformOptions& options, const std::atomic<bool>* stop,
                                DeviceEventCallback events)
     : feed_(&feed),
       link_(&link),

@@ -27,7 +27,7 @@ struct DevicePlatformOptions {
 // feed's recording too.
 class DevicePlatform : public NavigationPlatform {
  public:
-  DevicePlatform(LiveScanFeed& feed, PlatformLink& link, DevicePlatformOptions options,
+  DevicePlatform(LiveScanFeed& feed, PlatformLink& link, const DevicePlatformOptions& options,
                  const std::atomic<bool>* stop, DeviceEventCallback events = {});
 
   std::optional<RobotStep> observe() override;

@@ -8,7 +8,7 @@ LiveSnapshots::LiveSnapshots(std::filesystem::path directory, double interval_s,
                              MapExportOptions map_export)
     : directory_(std::move(directory)),
       interval_s_(interval_s),
-      map_export_(std::move(map_export)),
+      map_export_(map_export),
       last_s_(steady_seconds()) {}
 
 void LiveSnapshots::update(const Rbpf& filter) {
