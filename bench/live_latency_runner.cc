@@ -135,7 +135,7 @@ void report(const std::string& label, const LiveStatistics& s, double cpu_s, dou
 }
 
 std::filesystem::path scratch(const std::string& name) {
-  const auto directory = std::filesystem::temp_directory_path() / ("laserslam-live-bench-" + name);
+  auto directory = std::filesystem::temp_directory_path() / ("laserslam-live-bench-" + name);
   std::filesystem::remove_all(directory);
   std::filesystem::create_directories(directory);
   return directory;

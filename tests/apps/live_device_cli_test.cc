@@ -49,6 +49,28 @@ std::string number(double value) {
   return text;
 }
 
+// The helmet's walk served as a UST-10LX (seed 3, three times faster than real time, on the
+// device clock) with the IMU logger writing `imu_log` beside it.
+std::vector<std::string> served_walk(const std::filesystem::path& imu_log) {
+  return {"sim",
+          "--scenario",
+          "corridor-open",
+          "--laser",
+          "hokuyo-ust-10lx",
+          "--serve",
+          "urg",
+          "--port",
+          "0",
+          "--seed",
+          "3",
+          "--imu-log",
+          imu_log.string(),
+          "--clock",
+          "device",
+          "--time-scale",
+          "3"};
+}
+
 // The served walk's truth (what `sim --laser hokuyo-ust-10lx --serve urg` walks), scan by scan,
 // on the device's clock (s since the first scan).
 Trajectory served_walk_truth(std::uint64_t seed, double until_s) {
@@ -86,9 +108,7 @@ double max_error_m(const Trajectory& trajectory, const Trajectory& truth) {
 TEST(LiveDeviceCli, HeadslamOnTheUstAndAGrowingImuLogEndsOnSigintLikeAFileRun) {
   testing::TemporaryDirectory dir;
   const auto served_imu = dir / "imu-served.log";
-  BackgroundCli emulator({"sim", "--scenario", "corridor-open", "--laser", "hokuyo-ust-10lx",
-                          "--serve", "urg", "--port", "0", "--seed", "3", "--imu-log",
-                          served_imu.string(), "--clock", "device", "--time-scale", "3"});
+  BackgroundCli emulator(served_walk(served_imu));
   const std::string uri = served_uri(emulator);
   ASSERT_EQ(uri.rfind("urg://127.0.0.1:", 0), 0u) << emulator.error_output();
   const Trajectory truth = served_walk_truth(3, 20.0);
@@ -175,9 +195,7 @@ std::vector<std::string> lines_starting(const std::filesystem::path& path,
 TEST(LiveDeviceCli, RecordWithImuMergesTheLoggersSamplesInTimeOrderAndHeadslamReadsTheOneLog) {
   testing::TemporaryDirectory dir;
   const auto served_imu = dir / "imu-served.log";
-  BackgroundCli emulator({"sim", "--scenario", "corridor-open", "--laser", "hokuyo-ust-10lx",
-                          "--serve", "urg", "--port", "0", "--seed", "3", "--imu-log",
-                          served_imu.string(), "--clock", "device", "--time-scale", "3"});
+  BackgroundCli emulator(served_walk(served_imu));
   const std::string uri = served_uri(emulator);
   ASSERT_EQ(uri.rfind("urg://127.0.0.1:", 0), 0u) << emulator.error_output();
   const auto recording = dir / "helmet.clf";

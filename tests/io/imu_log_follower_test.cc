@@ -27,6 +27,7 @@ void append(const std::filesystem::path& path, const std::string& text) {
 
 std::vector<double> stamps(const std::vector<ImuSample>& samples) {
   std::vector<double> t;
+  t.reserve(samples.size());
   for (const auto& sample : samples) t.push_back(sample.timestamp_s);
   return t;
 }
