@@ -17,8 +17,8 @@
 #include "laserslam/io/metrics.h"
 #include "laserslam/perception/attitude_projection.h"
 #include "laserslam/perception/step_odometry.h"
-#include "laserslam/pipelines/run_recording.h"
 #include "laserslam/pipelines/live_frames.h"
+#include "laserslam/pipelines/run_recording.h"
 #include "laserslam/sensors/imu_track.h"
 #include "laserslam/sensors/measurement.h"
 #include "laserslam/slam/rbpf.h"
@@ -144,6 +144,9 @@ class HeadSlam {
   std::size_t scans_done() const { return scans_done_; }
   // A live page's feed (--serve), or nullptr; it gets the filter's state after every scan.
   void set_live_feed(LiveFeed* feed) { live_ = feed; }
+  // The filter, once the first scan started it (live runs write snapshots of its map).
+  const Rbpf* filter() const { return filter_.get(); }
+  double imu_end_s() const { return imu_.empty() ? -1e300 : imu_.last_time_s(); }
 
  private:
   struct PendingScan {
@@ -186,8 +189,8 @@ class HeadSlam {
 };
 
 // Runs HeadSlam over the given sources (laser log and IMU log, or one stream holding both, such
-// as the simulator), merged by time stamp. Progress counts scans.
-// Progress counts scans. `live`: a live page's feed (--serve), or nullptr.
+// as the simulator), merged by time stamp. Progress counts scans. `live`: a live page's feed
+// (--serve), or nullptr.
 HeadSlamResult run_headslam(const std::vector<MeasurementSource*>& sources,
                             const HeadSlamOptions& options, const ProgressCallback& progress = {},
                             LiveFeed* live = nullptr);

@@ -151,9 +151,11 @@ RunReport navigation_run_report(const NavigationRunResult& result, const Navigat
   run.command = "navigate";
   run.map = grid_report_map(result.laser_map, MapExportOptions{});
   run.trajectories = {{"estimate", TrajectoryRole::kEstimate, result.estimate},
-                      {"odometry", TrajectoryRole::kOdometry, result.odometry},
-                      {"truth", TrajectoryRole::kTruth, result.truth}};
-  run.series.push_back(position_error_series(run.trajectories, result.truth));
+                      {"odometry", TrajectoryRole::kOdometry, result.odometry}};
+  if (!result.truth.empty()) {  // a device platform need not report its truth
+    run.trajectories.push_back({"truth", TrajectoryRole::kTruth, result.truth});
+    run.series.push_back(position_error_series(run.trajectories, result.truth));
+  }
   run.shapes.push_back({"planned paths", "#008b8b", false, result.planned_paths});
   run.shapes.push_back({"shortest path", "#b8860b", false, {result.shortest_waypoints}});
   run.point_sets.push_back(landmark_points(result.landmarks, &site.landmarks));
