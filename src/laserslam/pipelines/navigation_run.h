@@ -113,6 +113,8 @@ std::optional<NavigationTask> random_task(const NavigationSite& site,
 
 struct NavigationRunResult {
   NavigationState state = NavigationState::kDriving;  // kDriving at the end: time out
+  // The platform stopped before the navigation ended: why (interrupted, the link lost).
+  std::string stopped_by;
   PlanStatus plan_status = PlanStatus::kFound;
   NavigationTask task;
   bool reached = false;
@@ -141,6 +143,15 @@ struct NavigationRunResult {
 // or a task starting inside an object throw.
 // `live`: a live page's feed (--serve), or nullptr.
 NavigationRunResult run_navigation(const ScenarioOptions& scenario, const NavigationSite& site,
+                                   const NavigationTask& task, const NavigationRunOptions& options,
+                                   const ProgressCallback& progress = {}, LiveFeed* live = nullptr);
+
+class NavigationPlatform;
+// The same closed loop on any platform: a scanner and a platform channel (device_platform.h)
+// instead of the simulator in this process. Without truth from the platform, the truth-based
+// metrics are left out and the distance to the goal is the estimate's. Throws DeviceError when
+// the platform gives no first reading. `live`: a live page's feed (--serve), or nullptr.
+NavigationRunResult run_navigation(NavigationPlatform& platform, const NavigationSite& site,
                                    const NavigationTask& task, const NavigationRunOptions& options,
                                    const ProgressCallback& progress = {}, LiveFeed* live = nullptr);
 
