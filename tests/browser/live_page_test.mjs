@@ -20,7 +20,9 @@ if (command === 'navigate') {
 } else {
   await run(cli, ['sim', '--scenario', 'corridor-open', '--out', sim, '--seed', '1']);
   args = command === 'slam'
-    ? ['slam', '--log', join(sim, 'laser.log'), '--out', out, '--no-odometry'] // a walk: no wheels
+    // A walk: no wheels. The particle filter publishes after every scan; the graph method
+    // (the default) shows its map at the end only.
+    ? ['slam', '--log', join(sim, 'laser.log'), '--out', out, '--no-odometry', '--method', 'filter']
     : ['headslam', '--log', join(sim, 'laser.log'), '--imu', join(sim, 'imu.log'), '--out', out];
 }
 // The page can update the pose only as often as the estimator moves it: an RBPF moves at its

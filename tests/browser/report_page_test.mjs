@@ -103,6 +103,10 @@ const estimate = data.runs[0].trajectories[0];
 const closureAt = (i, j, accepted) => ({ kind: 'loop_closure', t: estimate.t[i], pose: [estimate.x[i], estimate.y[i], estimate.theta[i]],
   matched: [estimate.x[j], estimate.y[j], estimate.theta[j]], label: accepted ? 'accepted' : 'down-weighted', weight: accepted ? 1 : 0.05, accepted });
 const n = estimate.t.length;
+// The run's own closures (the graph method's), then three more of known kinds.
+const own = data.runs[0].events.filter((e) => e.kind === 'loop_closure');
+const ownAccepted = own.filter((e) => e.accepted).length;
+const ownDownWeighted = own.length - ownAccepted;
 data.runs[0].events.push(closureAt(n - 1, 5, true), closureAt(n - 20, 30, true), closureAt(Math.floor(n / 2), 10, false));
 const withClosures = join(out, 'report-loop-closures.html');
 writeFileSync(withClosures, reportHtml.slice(0, dataBegin) + JSON.stringify(data).replaceAll('<', '\\u003c') + reportHtml.slice(dataEnd));
@@ -113,7 +117,8 @@ const closuresDrawn = await closurePage.page.evaluate(() => {
   const { drawn } = window.laserslamReport.panels[0].view;
   return [drawn['loop closures'], drawn['loop closures (down-weighted)']];
 });
-check(closuresDrawn[0] === 2 && closuresDrawn[1] === 1, `loop closures drawn: ${closuresDrawn[0]} accepted (of 2), ${closuresDrawn[1]} down-weighted (of 1)`);
+check(closuresDrawn[0] === ownAccepted + 2 && closuresDrawn[1] === ownDownWeighted + 1,
+  `loop closures drawn: ${closuresDrawn[0]} accepted (of ${ownAccepted} + 2), ${closuresDrawn[1]} down-weighted (of ${ownDownWeighted} + 1)`);
 const timelineColours = await closurePage.page.evaluate(() => {
   const canvas = document.querySelector('.chart.timeline canvas');
   const pixels = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
