@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "laserslam/common/error.h"
+#include "laserslam/common/stopwatch.h"
 #include "laserslam/common/validate.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/carmen_writer.h"
@@ -181,10 +182,6 @@ SlamState make_state(FinalRun run, const SlamEstimate& estimate, const SlamJobOp
   state.updates = (resume ? resume->updates : 0) + estimate.map_scans.size();
   state.trajectory = whole;
   return state;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace

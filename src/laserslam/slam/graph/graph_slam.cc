@@ -9,15 +9,12 @@
 #include <list>
 #include <map>
 
+#include "laserslam/common/stopwatch.h"
 #include "laserslam/common/validate.h"
 #include "laserslam/grid/scan_inserter.h"
 
 namespace laserslam {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 Eigen::Matrix3d diagonal_information(double sigma_m, double sigma_rad) {
   return Eigen::Vector3d(1.0 / (sigma_m * sigma_m), 1.0 / (sigma_m * sigma_m),
