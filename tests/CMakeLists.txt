@@ -1,5 +1,9 @@
 include(GoogleTest)
 
+# Test files keep their own small helpers (kPi, scan builders) in anonymous namespaces, which clash
+# when files share a unit: tests build file by file even when the rest is a unity build.
+set(CMAKE_UNITY_BUILD OFF)
+
 add_library(laserslam_test_support STATIC support/test_support.cc support/synthetic_world.cc
                                           support/synthetic_scene.cc support/bag_writer.cc
                                           support/run_mcap_reader.cc)

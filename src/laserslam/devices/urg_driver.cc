@@ -20,7 +20,7 @@ int field_number(const std::map<std::string, std::string>& fields, const std::st
   return value;
 }
 
-std::string bytes_of(const std::string& command) { return command + "\n"; }
+std::string scip_request_line(const std::string& command) { return command + "\n"; }
 
 }  // namespace
 
@@ -45,7 +45,7 @@ UrgDriver::UrgDriver(StreamFactory connect, DeviceOptions options, std::string n
     : connect_(std::move(connect)), options_(options), name_(std::move(name)) {}
 
 ScipMessage UrgDriver::transact(const std::string& command, double timeout_s) {
-  const std::string request = bytes_of(command);
+  const std::string request = scip_request_line(command);
   stream_->write_all({reinterpret_cast<const std::uint8_t*>(request.data()), request.size()},
                      timeout_s);
   const double deadline = steady_seconds() + timeout_s;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "laserslam/common/seconds_text.h"
 #include "laserslam/devices/device_error.h"
 #include "laserslam/devices/telegram_reader.h"
 
@@ -10,12 +11,6 @@ namespace laserslam {
 namespace {
 
 constexpr std::size_t kKeptMessages = 256;
-
-std::string seconds(double t) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.3f s", t);
-  return text;
-}
 
 }  // namespace
 
@@ -111,12 +106,12 @@ std::optional<RobotStep> DevicePlatform::next_reading() {
         ++unpaired_;
         if (events_) {
           events_({DeviceEvent::Kind::kWarning,
-                   link_->uri() + ": no odometry for the scan at t = " + seconds(t) +
+                   link_->uri() + ": no odometry for the scan at t = " + seconds_text(t) +
                        " (is the scanner on the platform's clock?): scan dropped"});
         }
         // In lock-step the platform waits for a command that only a paired scan gives.
         if (link_->hello().lock_step) {
-          end("no odometry for the scan at t = " + seconds(t));
+          end("no odometry for the scan at t = " + seconds_text(t));
           return std::nullopt;
         }
         continue;

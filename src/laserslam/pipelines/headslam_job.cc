@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "laserslam/common/error.h"
+#include "laserslam/common/seconds_text.h"
 #include "laserslam/common/validate.h"
 #include "laserslam/geometry/angle.h"
 #include "laserslam/geometry/attitude.h"
@@ -18,12 +19,6 @@ namespace {
 constexpr std::uint64_t kNoiseStream = 7;
 // A TRUEPOS belongs to a scan when their stamps agree this closely.
 constexpr double kTruthMatchS = 1e-3;
-
-std::string seconds(double t) {
-  char text[48];
-  std::snprintf(text, sizeof(text), "%.3f s", t);
-  return text;
-}
 
 Pose2 interpolate(const StampedPose2& a, const StampedPose2& b, double t) {
   const double span = b.timestamp_s - a.timestamp_s;
@@ -69,15 +64,16 @@ HeadSlam::~HeadSlam() = default;
 void HeadSlam::add_imu(const ImuSample& sample, const SourcePosition& where) {
   if (!sample.orientation) {
     throw InputError(where.file, where.line, "IMU",
-                     "sample at t = " + seconds(sample.timestamp_s) +
+                     "sample at t = " + seconds_text(sample.timestamp_s) +
                          " has no orientation (attitude projection needs the IMU's fused "
                          "orientation)");
   }
   if (!imu_.add(sample)) {
-    throw InputError(where.file, where.line, "IMU",
-                     "IMU stream out of time order: sample at t = " + seconds(sample.timestamp_s) +
-                         " is not after the previous one at t = " + seconds(imu_.last_time_s()) +
-                         " (line " + std::to_string(last_imu_where_.line) + ")");
+    throw InputError(
+        where.file, where.line, "IMU",
+        "IMU stream out of time order: sample at t = " + seconds_text(sample.timestamp_s) +
+            " is not after the previous one at t = " + seconds_text(imu_.last_time_s()) +
+            " (line " + std::to_string(last_imu_where_.line) + ")");
   }
   last_imu_where_ = where;
   const Odometry odometry = step_odometry_.update(sample);
@@ -96,8 +92,8 @@ void HeadSlam::add_scan(const LaserScan& scan, const SourcePosition& where) {
   }
   if (scan.timestamp_s < last_scan_time_s_) {
     throw InputError(where.file, where.line, scan.sensor,
-                     "laser log out of time order: scan at t = " + seconds(scan.timestamp_s) +
-                         " is before the previous scan at t = " + seconds(last_scan_time_s_));
+                     "laser log out of time order: scan at t = " + seconds_text(scan.timestamp_s) +
+                         " is before the previous scan at t = " + seconds_text(last_scan_time_s_));
   }
   last_scan_time_s_ = scan.timestamp_s;
   PendingScan pending{scan, where, std::nullopt};
@@ -131,16 +127,16 @@ std::optional<Eigen::Quaterniond> HeadSlam::orientation_at(double t) const {
 
 void HeadSlam::fail_no_imu(const PendingScan& pending) const {
   const double t = pending.scan.timestamp_s;
-  std::string message = "no IMU orientation for the scan at t = " + seconds(t);
+  std::string message = "no IMU orientation for the scan at t = " + seconds_text(t);
   const auto& samples = imu_.samples();
   if (samples.empty()) {
     message += " (the IMU stream holds no samples)";
   } else if (t < samples.front().timestamp_s || t > samples.back().timestamp_s) {
-    message += " (the IMU stream covers " + seconds(samples.front().timestamp_s) + " .. " +
-               seconds(samples.back().timestamp_s) + ")";
+    message += " (the IMU stream covers " + seconds_text(samples.front().timestamp_s) + " .. " +
+               seconds_text(samples.back().timestamp_s) + ")";
   } else {
     message += " (the IMU samples around it lie more than max_imu_gap_s = " +
-               seconds(options_.max_imu_gap_s) + " apart)";
+               seconds_text(options_.max_imu_gap_s) + " apart)";
   }
   throw InputError(pending.where.file, pending.where.line, pending.scan.sensor, message);
 }
@@ -165,7 +161,7 @@ Pose2 HeadSlam::ideal_odometry_at(const PendingScan& pending) {
   if (!pending.truth) {
     throw InputError(pending.where.file, pending.where.line, pending.scan.sensor,
                      "ideal odometry needs a TRUEPOS line before every scan; none at t = " +
-                         seconds(pending.scan.timestamp_s));
+                         seconds_text(pending.scan.timestamp_s));
   }
   const Pose2 truth = pending.truth->pose;
   if (!previous_truth_) {

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "laserslam/common/seconds_text.h"
 #include "laserslam/common/validate.h"
 #include "laserslam/devices/telegram_reader.h"
 
@@ -45,12 +46,6 @@ class ImuFeed {
   std::size_t samples_ = 0;
 };
 
-std::string seconds(double t) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.3f s", t);
-  return text;
-}
-
 }  // namespace
 
 LiveHeadSlamStatistics run_live_headslam(
@@ -78,9 +73,9 @@ LiveHeadSlamStatistics run_live_headslam(
       ++statistics.scans_without_imu;
       if (events) {
         events({DeviceEvent::Kind::kWarning,
-                imu.path() + ": no IMU sample after the scan at t = " + seconds(t) + " within " +
-                    seconds(live.imu_wait_s) +
-                    " (the IMU log ends at t = " + seconds(slam.imu_end_s()) + "): scan dropped"});
+                imu.path() + ": no IMU sample after the scan at t = " + seconds_text(t) +
+                    " within " + seconds_text(live.imu_wait_s) + " (the IMU log ends at t = " +
+                    seconds_text(slam.imu_end_s()) + "): scan dropped"});
       }
       continue;
     }
