@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "laserslam/pipelines/headslam_presets.h"
+#include "laserslam/pipelines/helmet/headslam_presets.h"
 #include "laserslam/sim/scenarios.h"
 
 namespace laserslam {

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "laserslam/io/atomic_file.h"
-#include "laserslam/pipelines/lawn_experiment.h"
+#include "laserslam/pipelines/lawn/lawn_experiment.h"
 
 int main(int argc, char** argv) {
   laserslam::LawnExperimentOptions options;

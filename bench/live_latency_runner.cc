@@ -26,12 +26,12 @@
 #include <thread>
 
 #include "laserslam/devices/device_source.h"
-#include "laserslam/pipelines/device_emulation.h"
-#include "laserslam/pipelines/device_platform.h"
-#include "laserslam/pipelines/headslam_presets.h"
-#include "laserslam/pipelines/live_headslam.h"
-#include "laserslam/pipelines/live_slam.h"
-#include "laserslam/pipelines/navigation_run.h"
+#include "laserslam/pipelines/live/device_emulation.h"
+#include "laserslam/pipelines/wheelchair/device_platform.h"
+#include "laserslam/pipelines/helmet/headslam_presets.h"
+#include "laserslam/pipelines/helmet/live_headslam.h"
+#include "laserslam/pipelines/live/live_slam.h"
+#include "laserslam/pipelines/wheelchair/navigation_run.h"
 #include "laserslam/sim/scenarios.h"
 
 namespace {

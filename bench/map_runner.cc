@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "laserslam/io/log_source.h"
-#include "laserslam/pipelines/map_job.h"
+#include "laserslam/pipelines/slam/map_job.h"
 
 namespace {
 

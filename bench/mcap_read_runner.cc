@@ -21,7 +21,7 @@
 #include "laserslam/io/mapped_file.h"
 #include "laserslam/io/mcap_file.h"
 #include "laserslam/io/ros2_bag_reader.h"
-#include "laserslam/pipelines/log_conversion.h"
+#include "laserslam/pipelines/logs/log_conversion.h"
 
 namespace {
 

@@ -34,7 +34,7 @@
 #include "laserslam/io/number_format.h"
 #include "laserslam/io/options_yaml.h"
 #include "laserslam/io/tum_file.h"
-#include "laserslam/pipelines/slam_job.h"
+#include "laserslam/pipelines/slam/slam_job.h"
 #include "support/robustness_suite.h"
 
 namespace {

@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "laserslam/io/log_source.h"
-#include "laserslam/pipelines/headslam_job.h"
-#include "laserslam/pipelines/headslam_presets.h"
-#include "laserslam/pipelines/slam_job.h"
+#include "laserslam/pipelines/helmet/headslam_job.h"
+#include "laserslam/pipelines/helmet/headslam_presets.h"
+#include "laserslam/pipelines/slam/slam_job.h"
 #include "laserslam/report/live_feed.h"
 #include "laserslam/web/http_library.h"
 #include "laserslam/web/live_server.h"

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "laserslam/io/options_yaml.h"
-#include "laserslam/pipelines/fastslam_job.h"
-#include "laserslam/pipelines/landmark_truth.h"
+#include "laserslam/pipelines/wheelchair/fastslam_job.h"
+#include "laserslam/pipelines/wheelchair/landmark_truth.h"
 #include "laserslam/sim/scenarios.h"
 
 using namespace laserslam;

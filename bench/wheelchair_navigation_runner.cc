@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "laserslam/pipelines/navigation_run.h"
+#include "laserslam/pipelines/wheelchair/navigation_run.h"
 #include "laserslam/sim/scenarios.h"
 
 using namespace laserslam;

@@ -1,9 +1,11 @@
 # laserslam_module(NAME DEPS <modules or targets>...)
 # Builds src/laserslam/NAME/*.cc into the static library laserslam_NAME. A module may link only
-# the modules below it (docs/architecture.md), so the layering is checked by the linker.
-function(laserslam_module name)
+# the modules below it (docs/architecture.md), so the layering is checked by the linker. A nested
+# module (NAME = pipelines/helmet) is the target laserslam_pipelines_helmet.
+function(laserslam_module path)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
-  file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cc")
+  string(REPLACE "/" "_" name "${path}")
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${path}/*.cc")
   if(sources)
     add_library(laserslam_${name} STATIC ${sources})
     target_include_directories(laserslam_${name} PUBLIC "${PROJECT_SOURCE_DIR}/src")

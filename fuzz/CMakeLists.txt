@@ -26,12 +26,12 @@ laserslam_fuzz_target(relations_file SOURCES targets/relations_file.cc DEPS lase
 laserslam_fuzz_target(tum_file SOURCES targets/tum_file.cc DEPS laserslam_io)
 laserslam_fuzz_target(trajectory_file SOURCES targets/trajectory_file.cc DEPS laserslam_eval)
 laserslam_fuzz_target(world_file SOURCES targets/world_file.cc DEPS laserslam_sim)
-# These two compile their parser's file themselves instead of linking the whole pipelines module
-# (two thirds of the library), to keep the clang build small.
+# These two compile their parser's file themselves instead of linking their pipelines module
+# (and the modules below it), to keep the clang build small.
 set(pipelines "${PROJECT_SOURCE_DIR}/src/laserslam/pipelines")
-laserslam_fuzz_target(lawn_input SOURCES targets/lawn_input.cc ${pipelines}/lawn_input.cc
-                      ${pipelines}/lawn_truth.cc DEPS laserslam_perception)
-laserslam_fuzz_target(slam_state SOURCES targets/slam_state.cc ${pipelines}/slam_state.cc
+laserslam_fuzz_target(lawn_input SOURCES targets/lawn_input.cc ${pipelines}/lawn/lawn_input.cc
+                      ${pipelines}/lawn/lawn_truth.cc DEPS laserslam_perception)
+laserslam_fuzz_target(slam_state SOURCES targets/slam_state.cc ${pipelines}/slam/slam_state.cc
                       DEPS laserslam_grid)
 laserslam_fuzz_target(device_telegrams SOURCES targets/device_telegrams.cc DEPS laserslam_devices)
 # ROS 2 bags; the MCAP seeds include the conformance suite's files, laid out again from their

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "laserslam/pipelines/live_slam.h"
+#include "laserslam/pipelines/live/live_slam.h"
 #include "live.h"
 
 namespace laserslam::cli {

@@ -1,10 +1,10 @@
-// The lawn job's input folder (pipelines/lawn_input, pipelines/lawn_truth read_lawn_scenario):
+// The lawn job's input folder (pipelines/lawn/lawn_input, pipelines/lawn/lawn_truth read_lawn_scenario):
 // laser.log, separator, gps.log, separator, imu.log, separator, scenario.yaml; a file the input
 // does not reach is absent from the folder.
-#include "laserslam/pipelines/lawn_input.h"
+#include "laserslam/pipelines/lawn/lawn_input.h"
 
 #include "fuzz/support/fuzz_support.h"
-#include "laserslam/pipelines/lawn_truth.h"
+#include "laserslam/pipelines/lawn/lawn_truth.h"
 
 namespace laserslam::fuzz {
 namespace {

@@ -6,8 +6,8 @@
 
 #include "fuzz/support/fuzz_support.h"
 #include "laserslam/eval/eval_job.h"
-#include "laserslam/pipelines/headslam_job.h"
-#include "laserslam/pipelines/slam_job.h"
+#include "laserslam/pipelines/helmet/headslam_job.h"
+#include "laserslam/pipelines/slam/slam_job.h"
 #include "laserslam/sim/scenario_options.h"
 
 namespace laserslam::fuzz {

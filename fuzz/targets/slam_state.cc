@@ -1,5 +1,5 @@
-// SLAM state files (pipelines/slam_state, `slam --resume`).
-#include "laserslam/pipelines/slam_state.h"
+// SLAM state files (pipelines/slam/slam_state, `slam --resume`).
+#include "laserslam/pipelines/slam/slam_state.h"
 
 #include "fuzz/support/fuzz_support.h"
 

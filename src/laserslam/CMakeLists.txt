@@ -18,11 +18,21 @@ laserslam_embed_files(laserslam_report HEADER laserslam/report/report_assets.h
                       ENTRIES kReportScript report/web/report.js kReportStyle report/web/report.css)
 laserslam_module(slam DEPS laserslam_matching laserslam_landmarks TBB::tbb)
 laserslam_module(navigation DEPS laserslam_grid)
-laserslam_module(pipelines DEPS laserslam_slam laserslam_perception laserslam_navigation
-                 laserslam_sim laserslam_devices laserslam_eval laserslam_io laserslam_report)
+# The pipelines layer, one module per system (each folder's README.md says what it wires).
+laserslam_module(pipelines/outputs DEPS laserslam_slam laserslam_report laserslam_eval)
+laserslam_module(pipelines/logs DEPS laserslam_io)
+laserslam_module(pipelines/slam DEPS laserslam_pipelines_outputs)
+laserslam_module(pipelines/live DEPS laserslam_pipelines_slam laserslam_devices laserslam_sim)
+laserslam_module(pipelines/helmet DEPS laserslam_pipelines_live laserslam_perception)
+laserslam_module(pipelines/helmet_experiment DEPS laserslam_pipelines_helmet)
+laserslam_module(pipelines/lawn DEPS laserslam_pipelines_outputs laserslam_perception
+                 laserslam_sim)
+laserslam_module(pipelines/wheelchair DEPS laserslam_pipelines_live laserslam_navigation)
 # HTTP for `view` and `--serve` (cpp-httplib from Debian): serves reports and live runs.
 laserslam_module(web DEPS laserslam_report laserslam_common PkgConfig::HTTPLIB Threads::Threads)
 
 # Everything, for the CLI, tests and benchmarks.
 add_library(laserslam INTERFACE)
-target_link_libraries(laserslam INTERFACE laserslam_pipelines laserslam_web)
+target_link_libraries(laserslam INTERFACE laserslam_pipelines_helmet_experiment laserslam_pipelines_lawn
+                                          laserslam_pipelines_wheelchair laserslam_pipelines_logs
+                                          laserslam_web)

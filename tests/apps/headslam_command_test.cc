@@ -11,7 +11,7 @@
 #include "laserslam/io/map_yaml.h"
 #include "laserslam/io/metrics.h"
 #include "laserslam/io/tum_file.h"
-#include "laserslam/pipelines/headslam_presets.h"
+#include "laserslam/pipelines/helmet/headslam_presets.h"
 #include "support/run_mcap_reader.h"
 #include "support/test_support.h"
 

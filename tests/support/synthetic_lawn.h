@@ -19,8 +19,8 @@
 #include "laserslam/geometry/angle.h"
 #include "laserslam/geometry/attitude.h"
 #include "laserslam/geometry/local_tangent_plane.h"
-#include "laserslam/pipelines/lawn_input.h"
-#include "laserslam/pipelines/lawn_job.h"
+#include "laserslam/pipelines/lawn/lawn_input.h"
+#include "laserslam/pipelines/lawn/lawn_job.h"
 
 namespace laserslam::testing {
 

@@ -3,7 +3,7 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "laserslam/pipelines/log_conversion.h"
+#include "laserslam/pipelines/logs/log_conversion.h"
 
 namespace laserslam::cli {
 namespace {

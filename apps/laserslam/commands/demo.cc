@@ -4,7 +4,7 @@
 #include "cli.h"
 #include "commands.h"
 #include "laserslam/io/atomic_file.h"
-#include "laserslam/pipelines/headslam_demo.h"
+#include "laserslam/pipelines/helmet/headslam_demo.h"
 
 namespace laserslam::cli {
 namespace {

@@ -8,7 +8,7 @@
 #include "laserslam/eval/eval_job.h"
 #include "laserslam/geometry/angle.h"
 #include "laserslam/io/atomic_file.h"
-#include "laserslam/pipelines/job_reports.h"
+#include "laserslam/pipelines/outputs/job_reports.h"
 #include "laserslam/report/report_html.h"
 
 namespace laserslam::cli {

@@ -5,7 +5,7 @@
 #include "cli.h"
 #include "commands.h"
 #include "laserslam/io/atomic_file.h"
-#include "laserslam/pipelines/headslam_experiment.h"
+#include "laserslam/pipelines/helmet_experiment/headslam_experiment.h"
 
 namespace laserslam::cli {
 namespace {

@@ -6,7 +6,7 @@
 #include "commands.h"
 #include "laserslam/geometry/angle.h"
 #include "laserslam/io/log_source.h"
-#include "laserslam/pipelines/log_summary.h"
+#include "laserslam/pipelines/logs/log_summary.h"
 
 namespace laserslam::cli {
 namespace {

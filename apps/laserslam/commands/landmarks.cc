@@ -6,7 +6,7 @@
 #include "commands.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/log_source.h"
-#include "laserslam/pipelines/landmarks_job.h"
+#include "laserslam/pipelines/wheelchair/landmarks_job.h"
 
 namespace laserslam::cli {
 namespace {

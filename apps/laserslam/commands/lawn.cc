@@ -10,11 +10,11 @@
 #include "commands.h"
 #include "laserslam/common/validate.h"
 #include "laserslam/io/atomic_file.h"
-#include "laserslam/pipelines/lawn_experiment.h"
-#include "laserslam/pipelines/lawn_input.h"
-#include "laserslam/pipelines/lawn_job.h"
-#include "laserslam/pipelines/lawn_truth.h"
-#include "laserslam/pipelines/run_recording.h"
+#include "laserslam/pipelines/lawn/lawn_experiment.h"
+#include "laserslam/pipelines/lawn/lawn_input.h"
+#include "laserslam/pipelines/lawn/lawn_job.h"
+#include "laserslam/pipelines/lawn/lawn_truth.h"
+#include "laserslam/pipelines/outputs/run_recording.h"
 
 namespace laserslam::cli {
 namespace {

@@ -10,7 +10,7 @@
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/options_yaml.h"
 #include "laserslam/io/yaml_file.h"
-#include "laserslam/pipelines/device_emulation.h"
+#include "laserslam/pipelines/live/device_emulation.h"
 #include "laserslam/sim/scenario_writer.h"
 #include "laserslam/sim/scenarios.h"
 #include "live.h"

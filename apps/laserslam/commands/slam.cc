@@ -5,9 +5,9 @@
 #include "commands.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/log_source.h"
-#include "laserslam/pipelines/live_frames.h"
-#include "laserslam/pipelines/run_recording.h"
-#include "laserslam/pipelines/slam_job.h"
+#include "laserslam/pipelines/outputs/live_frames.h"
+#include "laserslam/pipelines/outputs/run_recording.h"
+#include "laserslam/pipelines/slam/slam_job.h"
 #include "live_slam.h"
 #include "serve.h"
 

@@ -1,0 +1,149 @@
+#include "laserslam/slam/slam_estimators.h"
+
+#include "laserslam/common/error.h"
+#include "laserslam/pipelines/outputs/live_frames.h"
+
+namespace laserslam {
+namespace {
+
+// Where each scan lies relative to the last node at or before it (in the local frame), so that
+// every scan follows its node when the back end moves the nodes.
+class ScansOnNodes {
+ public:
+  void add(double timestamp_s, const LocalScan& scan, std::size_t node_count) {
+    if (scan.node) anchor_ = scan.local_pose;
+    records_.push_back({timestamp_s, node_count - 1, Pose2::between(anchor_, scan.local_pose)});
+    if (scan.node) node_scans_.push_back(records_.size() - 1);
+  }
+  Trajectory resolve(const GraphSlam& graph) const {
+    Trajectory trajectory;
+    trajectory.reserve(records_.size());
+    for (const Record& record : records_) {
+      trajectory.push_back({record.timestamp_s, graph.node_pose(record.node) * record.offset});
+    }
+    return trajectory;
+  }
+  const std::vector<std::size_t>& node_scans() const { return node_scans_; }
+
+ private:
+  struct Record {
+    double timestamp_s = 0.0;
+    std::size_t node = 0;
+    Pose2 offset;
+  };
+  std::vector<Record> records_;
+  std::vector<std::size_t> node_scans_;
+  Pose2 anchor_;
+};
+
+void report(const ProgressCallback& progress, std::size_t scans, const MeasurementSource& source) {
+  if (progress && scans % 16 == 0) progress({scans, 0, source.fraction_consumed()});
+}
+
+// The filter's path (one pose per scan, in order) through the graph back end: the log is read
+// again and its scans become nodes where the path moved far enough.
+void run_back_end_behind_filter(const SourceOpener& open, const SlamEstimatorSetup& setup,
+                                SlamEstimate& estimate) {
+  const ScanMapOptions map = scan_map_options(*setup.slam);
+  LocalSlam front_end(*setup.local_slam, map, setup.slam->motion_source);
+  if (setup.start.grid) front_end.resume({Pose2(), std::nullopt, &*setup.start.grid});
+  estimate.graph = std::make_unique<GraphSlam>(*setup.back_end, map);
+  const auto source = open();
+  ScanStream stream(*source, estimate.laser, setup.slam->motion_source == MotionSource::kOdometry);
+  ScansOnNodes scans;
+  std::size_t index = 0;
+  while (auto item = stream.next()) {
+    if (index >= estimate.front_end.size() ||
+        item->scan->timestamp_s != estimate.front_end[index].timestamp_s) {
+      throw InputError(source->name(), 0, estimate.laser, "log changed while it was being mapped");
+    }
+    LocalScan local =
+        front_end.add_scan_at(*item->scan, estimate.front_end[index].pose, item->odometry);
+    if (local.node) estimate.graph->add_node(std::move(*local.node));
+    scans.add(item->scan->timestamp_s, local, estimate.graph->node_count());
+    ++index;
+  }
+  estimate.graph->finish();
+  estimate.trajectory = scans.resolve(*estimate.graph);
+  estimate.map_scans = scans.node_scans();
+}
+
+}  // namespace
+
+ScanMapOptions scan_map_options(const RbpfOptions& slam) {
+  return {slam.grid,           slam.range_data, slam.sensor_model,
+          slam.distance_field, slam.points,     slam.matcher};
+}
+
+SlamEstimate run_filter_estimate(const SourceOpener& open, SlamEstimatorSetup setup) {
+  const bool with_odometry = setup.slam->motion_source == MotionSource::kOdometry;
+  Rbpf filter(*setup.slam, std::move(setup.start));
+  SlamEstimate estimate;
+  {
+    const auto source = open();
+    ScanStream stream(*source, setup.laser, with_odometry);
+    RbpfLivePublisher live_publisher;
+    while (auto item = stream.next()) {
+      filter.add_scan(*item->scan, item->odometry);
+      if (setup.live != nullptr) {
+        live_publisher.publish(*setup.live, filter, item->scan->timestamp_s, *setup.map_export);
+      }
+      if (item->odometry && with_odometry) {
+        estimate.odometry.push_back({item->scan->timestamp_s, *item->odometry});
+      }
+      report(setup.progress, filter.statistics().scans, *source);
+    }
+    estimate.laser = stream.laser();
+    estimate.scans_without_odometry = stream.scans_without_odometry();
+    estimate.other_laser_scans = stream.other_laser_scans();
+  }
+  estimate.scans = filter.statistics().scans;
+  if (estimate.scans == 0) return estimate;
+  estimate.filter = filter.statistics();
+  estimate.front_end = filter.trajectory();
+  estimate.trajectory = estimate.front_end;
+  estimate.last_odometry = filter.last_odometry();
+  for (const NeffSample& update : filter.statistics().neff) {
+    estimate.map_scans.push_back(update.scan);
+  }
+  estimate.filter_map.emplace(filter.best().grid, filter.best().field);
+  if (setup.back_end_enabled) run_back_end_behind_filter(open, setup, estimate);
+  return estimate;
+}
+
+SlamEstimate run_graph_estimate(const SourceOpener& open, const SlamEstimatorSetup& setup) {
+  const bool with_odometry = setup.slam->motion_source == MotionSource::kOdometry;
+  const ScanMapOptions map = scan_map_options(*setup.slam);
+  LocalSlam front_end(*setup.local_slam, map, setup.slam->motion_source);
+  if (setup.start.pose) {
+    front_end.resume(
+        {*setup.start.pose, setup.start.odometry, setup.start.grid ? &*setup.start.grid : nullptr});
+  }
+  SlamEstimate estimate;
+  estimate.graph = std::make_unique<GraphSlam>(*setup.back_end, map);
+  ScansOnNodes scans;
+  const auto source = open();
+  ScanStream stream(*source, setup.laser, with_odometry);
+  while (auto item = stream.next()) {
+    LocalScan local = front_end.add_scan(*item->scan, item->odometry);
+    estimate.front_end.push_back({item->scan->timestamp_s, local.local_pose});
+    if (local.node) estimate.graph->add_node(std::move(*local.node));
+    scans.add(item->scan->timestamp_s, local, estimate.graph->node_count());
+    if (with_odometry && item->odometry) {
+      estimate.odometry.push_back({item->scan->timestamp_s, *item->odometry});
+      estimate.last_odometry = item->odometry;
+    }
+    report(setup.progress, front_end.scans(), *source);
+  }
+  estimate.laser = stream.laser();
+  estimate.scans_without_odometry = stream.scans_without_odometry();
+  estimate.other_laser_scans = stream.other_laser_scans();
+  estimate.scans = front_end.scans();
+  if (estimate.scans == 0) return estimate;
+  estimate.graph->finish();
+  estimate.trajectory = scans.resolve(*estimate.graph);
+  estimate.map_scans = scans.node_scans();
+  return estimate;
+}
+
+}  // namespace laserslam
