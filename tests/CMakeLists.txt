@@ -10,7 +10,8 @@ target_compile_definitions(laserslam_test_support PRIVATE
   LASERSLAM_CLI_PATH="$<TARGET_FILE:laserslam_cli>"
   LASERSLAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# One test executable per module, mirroring src/laserslam/<module>.
+# One test executable per module, mirroring src/laserslam/<module>; tests/pipelines/<folder>/
+# mirrors the pipelines layer's folders in one executable (a link per folder costs CI time).
 foreach(module common geometry sensors io sim devices eval grid matching landmarks perception slam
                navigation report pipelines web)
   laserslam_tests(${module} DEPS laserslam)

@@ -87,7 +87,7 @@ void write_short_walk(WalkFiles& walk, double end_s) {
 // What laserslam's settings may err by on a short corridor walk written to `out`: along the
 // featureless corridor the scans cannot correct the step odometry's length error, and SLAM must
 // not add more than its motion noise lets a particle wander, 3σ of a random walk of srr per
-// metre over updates every linear_update_m (as in tests/pipelines/headslam_job_test.cc).
+// metre over updates every linear_update_m (as in tests/pipelines/helmet/headslam_job_test.cc).
 double slam_error_allowance_m(const std::filesystem::path& out, const Metrics& metrics) {
   const Trajectory truth = read_tum(out / "truth.tum");
   const Trajectory odometry = read_tum(out / "odometry.tum");

@@ -98,6 +98,20 @@ TEST(InfoCommand, ReportsCountsGeometryAndPathLength) {
   EXPECT_NE(json.output.find("\"odometry_path_length_m\": 1.0"), std::string::npos) << json.output;
 }
 
+// A text file that is no laser log (notes, a password file) is refused in one line naming it, as
+// a binary one is (tests/apps/ros2_bad_input_test.cc), instead of listing its words as unknown
+// message types.
+TEST(InfoCommand, RefusesATextFileThatIsNoLaserLog) {
+  TemporaryDirectory dir;
+  testing::write_text_file(dir / "notes.txt", "# shopping\nmilk 2\nbread 1\n");
+  const auto result = run_cli({"info", "--log", (dir / "notes.txt").string()});
+  EXPECT_EQ(result.exit_code, 3);
+  EXPECT_EQ(result.output, "");
+  EXPECT_EQ(result.error, "laserslam: error: " + (dir / "notes.txt").string() +
+                              ": not a laser log: no line is a CARMEN message (FLASER, "
+                              "ROBOTLASER1, ODOM, ...), and it is no ROS 1 or ROS 2 bag\n");
+}
+
 TEST(Cli, EverySubcommandHasHelp) {
   const auto top = run_cli({"--help"});
   EXPECT_EQ(top.exit_code, 0);

@@ -84,6 +84,37 @@ TEST(CarmenReader, CountsAndSkipsUnknownTypes) {
   EXPECT_EQ(reader.statistics().unknown_lines(), 3U);
 }
 
+// Text that is no CARMEN log is refused after kCarmenRecognitionLines lines without a known type
+// (not read to its end), or at the end of a shorter file; comments do not count.
+TEST(CarmenReader, RefusesTextWithoutACarmenMessage) {
+  TemporaryDirectory dir;
+  std::string long_text = "# a comment\n";
+  for (std::size_t i = 0; i < kCarmenRecognitionLines + 50; ++i) long_text += "word 1 2\n";
+  write_text_file(dir / "long.txt", long_text);
+  CarmenReader reader((dir / "long.txt").string());
+  try {
+    reader.next();
+    FAIL() << "read text as a CARMEN log";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.line(), kCarmenRecognitionLines + 1);
+    EXPECT_NE(std::string(error.what()).find("not a laser log: none of the first 100 lines"),
+              std::string::npos)
+        << error.what();
+  }
+  write_text_file(dir / "short.txt", "word 1 2\n");
+  CarmenReader short_reader((dir / "short.txt").string());
+  EXPECT_THROW(short_reader.next(), InputError);
+  // A known line after that many unknown ones comes too late; before them it makes a log.
+  write_text_file(dir / "log.txt", long_text + flaser_line(4));
+  CarmenReader log_reader((dir / "log.txt").string());
+  EXPECT_THROW(log_reader.next(), InputError);
+  write_text_file(dir / "ok.txt", flaser_line(4) + long_text);
+  CarmenReader ok_reader((dir / "ok.txt").string());
+  EXPECT_TRUE(ok_reader.next().has_value());
+  EXPECT_FALSE(ok_reader.next().has_value());
+  EXPECT_EQ(ok_reader.statistics().unknown_lines(), kCarmenRecognitionLines + 50);
+}
+
 TEST(CarmenReader, ParsesRobotlaserOdomTrueposImuAndGps) {
   TemporaryDirectory dir;
   write_text_file(

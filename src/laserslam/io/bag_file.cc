@@ -257,8 +257,7 @@ const BagConnection* BagFile::connection(std::uint32_t id) const {
   return nullptr;
 }
 
-std::vector<BagMessageRecord> BagFile::read_chunk(const BagChunkInfo& info,
-                                                  std::vector<char>& buffer) {
+void BagFile::decompress_chunk_into(const BagChunkInfo& info, std::vector<char>& buffer) {
   const Record chunk = read_record(info.position, true);
   if (chunk.op != kChunk) fail(info.position, "record", "the index points at a non-chunk record");
   const std::string* compression = chunk.field("compression");
@@ -276,6 +275,11 @@ std::vector<BagMessageRecord> BagFile::read_chunk(const BagChunkInfo& info,
       !problem.empty()) {
     fail(info.position, "chunk", problem);
   }
+}
+
+std::vector<BagMessageRecord> BagFile::read_chunk(const BagChunkInfo& info,
+                                                  std::vector<char>& buffer) {
+  decompress_chunk_into(info, buffer);
   std::vector<BagMessageRecord> messages;
   const std::string_view bytes(buffer.data(), buffer.size());
   for (std::size_t at = 0; at < bytes.size();) {

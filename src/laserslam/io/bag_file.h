@@ -63,6 +63,8 @@ class BagFile {
  private:
   struct Record;
   Record read_record(std::uint64_t position, bool with_data);
+  // The chunk record at info.position, checked and decompressed into `buffer`.
+  void decompress_chunk_into(const BagChunkInfo& info, std::vector<char>& buffer);
   void read_index(std::uint64_t index_position);
   [[noreturn]] void fail(std::uint64_t position, const std::string& what,
                          const std::string& message) const;

@@ -114,8 +114,20 @@ FlaserGeometry flaser_geometry(std::size_t beams) {
 }
 
 CarmenReader::CarmenReader(std::string path, CarmenReaderOptions options, bool follow)
-    : lines_(std::move(path), follow), options_(options) {
+    : lines_(std::move(path), follow), options_(options), follow_(follow) {
   options_.validate();
+}
+
+void CarmenReader::refuse_unless_carmen(bool at_end) const {
+  const std::size_t unknown = statistics_.unknown_lines();
+  if (!statistics_.messages.empty() || statistics_.bad_lines > 0 || unknown == 0) return;
+  if (!at_end && unknown < kCarmenRecognitionLines) return;
+  throw InputError(
+      lines_.path(), at_end ? 0 : lines_.line_number(), "",
+      std::string("not a laser log: ") +
+          (at_end ? "no line" : "none of the first " + std::to_string(unknown) + " lines") +
+          " is a CARMEN message (FLASER, ROBOTLASER1, ODOM, ...), and it is no ROS 1 "
+          "or ROS 2 bag");
 }
 
 std::optional<Measurement> CarmenReader::next() {
@@ -137,7 +149,9 @@ std::optional<Measurement> CarmenReader::next() {
         statistics_.first_bad_line_errors.emplace_back(error.what());
       }
     }
+    refuse_unless_carmen(false);
   }
+  if (!follow_) refuse_unless_carmen(true);
   return std::nullopt;
 }
 

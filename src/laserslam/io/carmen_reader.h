@@ -48,7 +48,11 @@ struct CarmenStatistics {
 // TRUEPOS, IMU (CARMEN xsens layout), NMEAGGA, GIMBAL (laserslam's) and PARAM lines; comments (#)
 // and unknown types are skipped and counted. Time stamps are the ipc_timestamp field, the one
 // CARMEN tools and the SLAM benchmark relations use. A malformed line throws InputError (file:line:
-// TYPE: problem) unless skip_bad_lines is set.
+// TYPE: problem) unless skip_bad_lines is set. A text file that is no CARMEN log (no line of a
+// known type among its first kCarmenRecognitionLines lines that are not comments, or in the whole
+// of a shorter file) throws InputError "not a laser log".
+inline constexpr std::size_t kCarmenRecognitionLines = 100;
+
 class CarmenReader : public MeasurementSource {
  public:
   // `follow`: a plain-text log still being written (LineReader's follow mode); next() returns
@@ -68,9 +72,12 @@ class CarmenReader : public MeasurementSource {
   std::optional<Measurement> parse(const TextFields& fields);
   void parse_param(const TextFields& fields);
   LaserScan parse_flaser(const TextFields& fields, bool rear) const;
+  // Throws "not a laser log" when nothing read so far was CARMEN (at_end: the whole file was).
+  void refuse_unless_carmen(bool at_end) const;
 
   LineReader lines_;
   CarmenReaderOptions options_;
+  bool follow_;
   CarmenStatistics statistics_;
   std::map<std::string, std::string> parameters_;
 };

@@ -15,9 +15,9 @@ struct Definition {
 };
 
 // The fields of each type (constants and comments left out), from the ROS 2 common_interfaces
-// and rcl_interfaces packages.
-const std::map<std::string, Definition>& definitions() {
-  static const std::map<std::string, Definition> kDefinitions = {
+// and rcl_interfaces packages: first the time, header and geometry types the others are made of.
+std::map<std::string, Definition> geometry_definitions() {
+  return {
       {"builtin_interfaces/Time", {"int32 sec\nuint32 nanosec\n", {}}},
       {"std_msgs/Header",
        {"builtin_interfaces/Time stamp\nstring frame_id\n", {"builtin_interfaces/Time"}}},
@@ -45,39 +45,49 @@ const std::map<std::string, Definition>& definitions() {
         {"std_msgs/Header", "geometry_msgs/Transform"}}},
       {"tf2_msgs/TFMessage",
        {"geometry_msgs/TransformStamped[] transforms\n", {"geometry_msgs/TransformStamped"}}},
-      {"sensor_msgs/LaserScan",
-       {"std_msgs/Header header\nfloat32 angle_min\nfloat32 angle_max\nfloat32 angle_increment\n"
-        "float32 time_increment\nfloat32 scan_time\nfloat32 range_min\nfloat32 range_max\n"
-        "float32[] ranges\nfloat32[] intensities\n",
-        {"std_msgs/Header"}}},
-      {"sensor_msgs/Imu",
-       {"std_msgs/Header header\ngeometry_msgs/Quaternion orientation\n"
-        "float64[9] orientation_covariance\ngeometry_msgs/Vector3 angular_velocity\n"
-        "float64[9] angular_velocity_covariance\ngeometry_msgs/Vector3 linear_acceleration\n"
-        "float64[9] linear_acceleration_covariance\n",
-        {"std_msgs/Header", "geometry_msgs/Quaternion", "geometry_msgs/Vector3"}}},
-      {"sensor_msgs/NavSatStatus", {"int8 status\nuint16 service\n", {}}},
-      {"sensor_msgs/NavSatFix",
-       {"std_msgs/Header header\nsensor_msgs/NavSatStatus status\nfloat64 latitude\n"
-        "float64 longitude\nfloat64 altitude\nfloat64[9] position_covariance\n"
-        "uint8 position_covariance_type\n",
-        {"std_msgs/Header", "sensor_msgs/NavSatStatus"}}},
-      {"nav_msgs/Odometry",
-       {"std_msgs/Header header\nstring child_frame_id\ngeometry_msgs/PoseWithCovariance pose\n"
-        "geometry_msgs/TwistWithCovariance twist\n",
-        {"std_msgs/Header", "geometry_msgs/PoseWithCovariance",
-         "geometry_msgs/TwistWithCovariance"}}},
-      {"nav_msgs/MapMetaData",
-       {"builtin_interfaces/Time map_load_time\nfloat32 resolution\nuint32 width\n"
-        "uint32 height\ngeometry_msgs/Pose origin\n",
-        {"builtin_interfaces/Time", "geometry_msgs/Pose"}}},
-      {"nav_msgs/OccupancyGrid",
-       {"std_msgs/Header header\nnav_msgs/MapMetaData info\nint8[] data\n",
-        {"std_msgs/Header", "nav_msgs/MapMetaData"}}},
-      {"nav_msgs/Path",
-       {"std_msgs/Header header\ngeometry_msgs/PoseStamped[] poses\n",
-        {"std_msgs/Header", "geometry_msgs/PoseStamped"}}},
   };
+}
+
+// The sensor and navigation messages laserslam reads and writes, with the types above.
+const std::map<std::string, Definition>& definitions() {
+  static const std::map<std::string, Definition> kDefinitions = [] {
+    std::map<std::string, Definition> all = geometry_definitions();
+    all.merge(std::map<std::string, Definition>{
+        {"sensor_msgs/LaserScan",
+         {"std_msgs/Header header\nfloat32 angle_min\nfloat32 angle_max\nfloat32 angle_increment\n"
+          "float32 time_increment\nfloat32 scan_time\nfloat32 range_min\nfloat32 range_max\n"
+          "float32[] ranges\nfloat32[] intensities\n",
+          {"std_msgs/Header"}}},
+        {"sensor_msgs/Imu",
+         {"std_msgs/Header header\ngeometry_msgs/Quaternion orientation\n"
+          "float64[9] orientation_covariance\ngeometry_msgs/Vector3 angular_velocity\n"
+          "float64[9] angular_velocity_covariance\ngeometry_msgs/Vector3 linear_acceleration\n"
+          "float64[9] linear_acceleration_covariance\n",
+          {"std_msgs/Header", "geometry_msgs/Quaternion", "geometry_msgs/Vector3"}}},
+        {"sensor_msgs/NavSatStatus", {"int8 status\nuint16 service\n", {}}},
+        {"sensor_msgs/NavSatFix",
+         {"std_msgs/Header header\nsensor_msgs/NavSatStatus status\nfloat64 latitude\n"
+          "float64 longitude\nfloat64 altitude\nfloat64[9] position_covariance\n"
+          "uint8 position_covariance_type\n",
+          {"std_msgs/Header", "sensor_msgs/NavSatStatus"}}},
+        {"nav_msgs/Odometry",
+         {"std_msgs/Header header\nstring child_frame_id\ngeometry_msgs/PoseWithCovariance pose\n"
+          "geometry_msgs/TwistWithCovariance twist\n",
+          {"std_msgs/Header", "geometry_msgs/PoseWithCovariance",
+           "geometry_msgs/TwistWithCovariance"}}},
+        {"nav_msgs/MapMetaData",
+         {"builtin_interfaces/Time map_load_time\nfloat32 resolution\nuint32 width\n"
+          "uint32 height\ngeometry_msgs/Pose origin\n",
+          {"builtin_interfaces/Time", "geometry_msgs/Pose"}}},
+        {"nav_msgs/OccupancyGrid",
+         {"std_msgs/Header header\nnav_msgs/MapMetaData info\nint8[] data\n",
+          {"std_msgs/Header", "nav_msgs/MapMetaData"}}},
+        {"nav_msgs/Path",
+         {"std_msgs/Header header\ngeometry_msgs/PoseStamped[] poses\n",
+          {"std_msgs/Header", "geometry_msgs/PoseStamped"}}},
+    });
+    return all;
+  }();
   return kDefinitions;
 }
 

@@ -1,7 +1,6 @@
 #include "laserslam/slam/slam_estimators.h"
 
 #include "laserslam/common/error.h"
-#include "laserslam/pipelines/outputs/live_frames.h"
 
 namespace laserslam {
 namespace {
@@ -82,12 +81,9 @@ SlamEstimate run_filter_estimate(const SourceOpener& open, SlamEstimatorSetup se
   {
     const auto source = open();
     ScanStream stream(*source, setup.laser, with_odometry);
-    RbpfLivePublisher live_publisher;
     while (auto item = stream.next()) {
       filter.add_scan(*item->scan, item->odometry);
-      if (setup.live != nullptr) {
-        live_publisher.publish(*setup.live, filter, item->scan->timestamp_s, *setup.map_export);
-      }
+      if (setup.after_filter_scan) setup.after_filter_scan(filter, item->scan->timestamp_s);
       if (item->odometry && with_odometry) {
         estimate.odometry.push_back({item->scan->timestamp_s, *item->odometry});
       }

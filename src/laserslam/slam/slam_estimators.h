@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,8 +17,6 @@
 #include "laserslam/slam/rbpf.h"
 
 namespace laserslam {
-
-class LiveFeed;  // report/live_feed.h
 
 // The two ways `laserslam slam` estimates (Sec. "Two ways to run it" of docs/slam.md): the
 // particle filter with the graph back end behind it, or the graph method's scan-to-submap front
@@ -54,8 +53,8 @@ struct SlamEstimatorSetup {
   std::string laser;
   RbpfStart start;  // the filter's start (resuming)
   ProgressCallback progress;
-  LiveFeed* live = nullptr;  // a live page (--serve): the filter's state after every scan
-  const MapExportOptions* map_export = nullptr;
+  // Called with the filter after every scan (a live page's frames, --serve); empty: nothing.
+  std::function<void(const Rbpf& filter, double timestamp_s)> after_filter_scan;
 };
 
 // The particle filter over the log, then (when enabled) its best particle's path through the

@@ -2,7 +2,7 @@
 // closures the back end fills in, docs/report.md "Data").
 #include <gtest/gtest.h>
 
-#include "laserslam/pipelines/outputs/job_reports.h"
+#include "laserslam/pipelines/slam/slam_job_report.h"
 #include "laserslam/report/report_json.h"
 
 namespace laserslam {

@@ -8,7 +8,7 @@
 #include "laserslam/io/map_yaml.h"
 #include "laserslam/io/number_format.h"
 #include "laserslam/io/tum_file.h"
-#include "laserslam/pipelines/outputs/job_reports.h"
+#include "laserslam/pipelines/helmet/headslam_job_report.h"
 #include "laserslam/report/report_html.h"
 
 namespace laserslam {

@@ -12,7 +12,7 @@
 #include "laserslam/io/number_format.h"
 #include "laserslam/io/tum_file.h"
 #include "laserslam/perception/lawn_map_output.h"
-#include "laserslam/pipelines/outputs/job_reports.h"
+#include "laserslam/pipelines/lawn/lawn_job_report.h"
 #include "laserslam/pipelines/lawn/station_refinement.h"
 #include "laserslam/report/report_html.h"
 

@@ -6,7 +6,7 @@
 #include "laserslam/common/error.h"
 #include "laserslam/common/validate.h"
 #include "laserslam/io/tum_file.h"
-#include "laserslam/pipelines/outputs/job_reports.h"
+#include "laserslam/pipelines/slam/slam_job_report.h"
 #include "laserslam/slam/scan_stream.h"
 #include "laserslam/report/report_html.h"
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <functional>
+#include <memory>
 
 #include "laserslam/common/error.h"
 #include "laserslam/common/stopwatch.h"
@@ -10,7 +12,7 @@
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/carmen_writer.h"
 #include "laserslam/io/tum_file.h"
-#include "laserslam/pipelines/outputs/job_reports.h"
+#include "laserslam/pipelines/slam/slam_job_report.h"
 #include "laserslam/pipelines/outputs/live_frames.h"
 #include "laserslam/report/report_html.h"
 
@@ -184,6 +186,16 @@ SlamState make_state(FinalRun run, const SlamEstimate& estimate, const SlamJobOp
   return state;
 }
 
+// The live page's frames from the filter after every scan (--serve); nothing without a page.
+std::function<void(const Rbpf&, double)> filter_live_publisher(LiveFeed* live,
+                                                               const MapExportOptions& map_export) {
+  if (live == nullptr) return {};
+  auto publisher = std::make_shared<RbpfLivePublisher>();
+  return [live, publisher, &map_export](const Rbpf& filter, double timestamp_s) {
+    publisher->publish(*live, filter, timestamp_s, map_export);
+  };
+}
+
 }  // namespace
 
 SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& options,
@@ -199,8 +211,7 @@ SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& optio
       options.laser_sensor.empty() && resume ? resume->laser_sensor : options.laser_sensor,
       resume_start(options, resume),
       progress,
-      live,
-      &options.map_export};
+      filter_live_publisher(live, options.map_export)};
   SlamEstimate estimate = options.method == SlamMethod::kGraph
                               ? run_graph_estimate(open, setup)
                               : run_filter_estimate(open, std::move(setup));
