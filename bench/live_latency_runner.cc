@@ -26,11 +26,11 @@
 #include <thread>
 
 #include "laserslam/devices/device_source.h"
-#include "laserslam/pipelines/live/device_emulation.h"
-#include "laserslam/pipelines/wheelchair/device_platform.h"
 #include "laserslam/pipelines/helmet/headslam_presets.h"
 #include "laserslam/pipelines/helmet/live_headslam.h"
+#include "laserslam/pipelines/live/device_emulation.h"
 #include "laserslam/pipelines/live/live_slam.h"
+#include "laserslam/pipelines/wheelchair/device_platform.h"
 #include "laserslam/pipelines/wheelchair/navigation_run.h"
 #include "laserslam/sim/scenarios.h"
 

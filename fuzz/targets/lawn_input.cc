@@ -1,6 +1,6 @@
-// The lawn job's input folder (pipelines/lawn/lawn_input, pipelines/lawn/lawn_truth read_lawn_scenario):
-// laser.log, separator, gps.log, separator, imu.log, separator, scenario.yaml; a file the input
-// does not reach is absent from the folder.
+// The lawn job's input folder (pipelines/lawn/lawn_input, pipelines/lawn/lawn_truth
+// read_lawn_scenario): laser.log, separator, gps.log, separator, imu.log, separator, scenario.yaml;
+// a file the input does not reach is absent from the folder.
 #include "laserslam/pipelines/lawn/lawn_input.h"
 
 #include "fuzz/support/fuzz_support.h"

@@ -5,9 +5,9 @@
 #include "commands.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/log_source.h"
+#include "laserslam/pipelines/outputs/run_recording.h"
 #include "laserslam/pipelines/wheelchair/fastslam_job.h"
 #include "laserslam/pipelines/wheelchair/landmark_truth.h"
-#include "laserslam/pipelines/outputs/run_recording.h"
 #include "laserslam/sim/scenarios.h"
 
 namespace laserslam::cli {

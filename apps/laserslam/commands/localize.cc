@@ -6,8 +6,8 @@
 #include "commands.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/log_source.h"
-#include "laserslam/pipelines/slam/localize_job.h"
 #include "laserslam/pipelines/outputs/run_recording.h"
+#include "laserslam/pipelines/slam/localize_job.h"
 
 namespace laserslam::cli {
 namespace {

@@ -5,8 +5,8 @@
 #include "commands.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/log_source.h"
-#include "laserslam/pipelines/slam/map_job.h"
 #include "laserslam/pipelines/outputs/run_recording.h"
+#include "laserslam/pipelines/slam/map_job.h"
 
 namespace laserslam::cli {
 namespace {

@@ -11,10 +11,10 @@
 #include "laserslam/geometry/trajectory.h"
 #include "laserslam/grid/map_export.h"
 #include "laserslam/matching/matchable_map.h"
-#include "laserslam/slam/scan_stream.h"
 #include "laserslam/slam/graph/graph_slam.h"
 #include "laserslam/slam/graph/local_slam.h"
 #include "laserslam/slam/rbpf.h"
+#include "laserslam/slam/scan_stream.h"
 
 namespace laserslam {
 

@@ -6,8 +6,8 @@
 
 #include "laserslam/common/progress.h"
 #include "laserslam/matching/matchable_map.h"
-#include "laserslam/slam/scan_stream.h"
 #include "laserslam/slam/rbpf.h"
+#include "laserslam/slam/scan_stream.h"
 
 namespace laserslam {
 

@@ -7,8 +7,8 @@
 #include "laserslam/common/validate.h"
 #include "laserslam/pipelines/helmet/headslam_outputs.h"
 #include "laserslam/pipelines/helmet/headslam_presets.h"
-#include "laserslam/pipelines/outputs/parallel_runs.h"
 #include "laserslam/pipelines/helmet/time_limited_source.h"
+#include "laserslam/pipelines/outputs/parallel_runs.h"
 #include "laserslam/sim/scenarios.h"
 
 namespace laserslam {

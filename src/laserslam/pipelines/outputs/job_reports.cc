@@ -1,6 +1,5 @@
 #include "laserslam/pipelines/outputs/job_reports.h"
 
-
 namespace laserslam {
 
 RunReport eval_run_report(const EvalJobResult& result) {

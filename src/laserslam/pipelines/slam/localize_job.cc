@@ -7,8 +7,8 @@
 #include "laserslam/common/validate.h"
 #include "laserslam/io/tum_file.h"
 #include "laserslam/pipelines/slam/slam_job_report.h"
-#include "laserslam/slam/scan_stream.h"
 #include "laserslam/report/report_html.h"
+#include "laserslam/slam/scan_stream.h"
 
 namespace laserslam {
 

@@ -12,8 +12,8 @@
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/carmen_writer.h"
 #include "laserslam/io/tum_file.h"
-#include "laserslam/pipelines/slam/slam_job_report.h"
 #include "laserslam/pipelines/outputs/live_frames.h"
+#include "laserslam/pipelines/slam/slam_job_report.h"
 #include "laserslam/report/report_html.h"
 
 namespace laserslam {

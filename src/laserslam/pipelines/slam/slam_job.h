@@ -9,12 +9,12 @@
 #include "laserslam/io/metrics.h"
 #include "laserslam/pipelines/outputs/loop_closure_mark.h"
 #include "laserslam/pipelines/outputs/run_recording.h"
-#include "laserslam/slam/scan_stream.h"
-#include "laserslam/slam/slam_estimators.h"
-#include "laserslam/slam/slam_refinement.h"
 #include "laserslam/pipelines/slam/slam_state.h"
 #include "laserslam/sensors/measurement.h"
 #include "laserslam/slam/rbpf.h"
+#include "laserslam/slam/scan_stream.h"
+#include "laserslam/slam/slam_estimators.h"
+#include "laserslam/slam/slam_refinement.h"
 
 namespace laserslam {
 

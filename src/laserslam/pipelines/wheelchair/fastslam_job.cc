@@ -7,9 +7,9 @@
 #include "laserslam/common/validate.h"
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/tum_file.h"
-#include "laserslam/pipelines/wheelchair/navigation_report.h"
-#include "laserslam/pipelines/wheelchair/landmark_truth.h"
 #include "laserslam/pipelines/outputs/map_plot.h"
+#include "laserslam/pipelines/wheelchair/landmark_truth.h"
+#include "laserslam/pipelines/wheelchair/navigation_report.h"
 #include "laserslam/report/report_html.h"
 
 namespace laserslam {
