@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <span>
 
 #include "laserslam/geometry/angle.h"
 
@@ -20,50 +22,73 @@ struct Candidate {
   double score = 0.0;
 };
 
-// The points rotated to each angle of the search and discretised to cells of the map, with the
-// initial translation applied (Cartographer's DiscreteScans).
-struct DiscreteScans {
-  std::vector<double> angles_rad;
-  std::vector<double> angle_offsets_rad;  // from the initial heading
-  std::vector<std::vector<Cell>> cells;   // one set per angle
-};
-
-DiscreteScans discretize(const std::vector<Eigen::Vector2d>& points, const Pose2& initial,
-                         const SearchWindow& window, double resolution_m) {
-  double max_range = resolution_m;
-  for (const auto& p : points) max_range = std::max(max_range, p.norm());
-  // Hess et al. eq. 7: the step that moves a point at max_range by about one cell.
-  const double step = std::acos(
-      std::clamp(1.0 - resolution_m * resolution_m / (2.0 * max_range * max_range), -1.0, 1.0));
-  const bool full_circle = window.angular_rad >= std::numbers::pi;
-  const int half = full_circle ? static_cast<int>(std::ceil(std::numbers::pi / step))
-                               : static_cast<int>(std::ceil(window.angular_rad / step));
-  const int last = full_circle ? half - 1 : half;
-  DiscreteScans scans;
-  for (int a = -half; a <= last; ++a) {
-    const double theta = initial.theta() + a * step;
-    const Pose2 pose(initial.translation(), theta);
-    std::vector<Cell> cells;
-    cells.reserve(points.size());
-    for (const auto& p : points) cells.push_back(cell_of(pose * p, resolution_m));
-    scans.angles_rad.push_back(theta);
-    scans.angle_offsets_rad.push_back(a * step);
-    scans.cells.push_back(std::move(cells));
-  }
-  return scans;
-}
-
-double bound(const PrecomputationStack& stack, const std::vector<Cell>& cells, int level, int dx,
-             int dy) {
+// The sum of level `level` at the cells shifted by (dx, dy); the bounds of the stack are checked
+// once for the whole scan when its bounding box lies inside. Stops early, returning −1, once the
+// cells left cannot lift the sum above `limit` even at 255 each (limit −1: never).
+int level_sum(const PrecomputationStack& stack, const DiscreteScans::AtAngle& scan, int level,
+              int dx, int dy, int limit) {
+  const std::uint8_t* data = stack.level_data(level);
+  const int width = stack.width();
+  const int height = stack.height();
+  const bool inside = scan.min_cell.x + dx >= 0 && scan.min_cell.y + dy >= 0 &&
+                      scan.max_cell.x + dx < width && scan.max_cell.y + dy < height;
+  const std::uint8_t outside = stack.outside_value();
+  const std::size_t count = scan.cells.size();
+  constexpr std::size_t kChunk = 16;
   int sum = 0;
-  for (const Cell& c : cells) sum += stack.value(level, c.x + dx, c.y + dy);
-  return static_cast<double>(sum) / (255.0 * static_cast<double>(cells.size()));
+  for (std::size_t begin = 0; begin < count; begin += kChunk) {
+    const std::size_t end = std::min(count, begin + kChunk);
+    if (inside) {
+      for (std::size_t k = begin; k < end; ++k) {
+        const Cell& c = scan.cells[k];
+        sum += data[static_cast<std::size_t>(c.y + dy) * static_cast<std::size_t>(width) +
+                    static_cast<std::size_t>(c.x + dx)];
+      }
+    } else {
+      for (std::size_t k = begin; k < end; ++k) {
+        const int x = scan.cells[k].x + dx;
+        const int y = scan.cells[k].y + dy;
+        sum += x < 0 || y < 0 || x >= width || y >= height
+                   ? outside
+                   : data[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                          static_cast<std::size_t>(x)];
+      }
+    }
+    if (sum + 255 * static_cast<int>(count - end) <= limit) return -1;
+  }
+  return sum;
 }
 
-void sort_by_score(std::vector<Candidate>& candidates) {
-  // Stable, with ties in creation order: the result never depends on the sort's internals.
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+double score_of(int sum, std::size_t count) {
+  return static_cast<double>(sum) / (255.0 * static_cast<double>(count));
+}
+
+// The largest sum whose penalised score is at most `best` (−1: none): a node whose sum cannot
+// exceed it would be dropped anyway, so its bound need not be summed to the end.
+int sum_limit(double best, double penalty, std::size_t count) {
+  const int most = 255 * static_cast<int>(count);
+  const double guess = std::floor((best + penalty) * 255.0 * static_cast<double>(count));
+  int limit = guess < -1.0 ? -1 : guess > most ? most : static_cast<int>(guess);
+  // The score is monotone in the sum: step to the exact limit of the rounded arithmetic.
+  while (limit < most && score_of(limit + 1, count) - penalty <= best) ++limit;
+  while (limit >= 0 && score_of(limit, count) - penalty > best) --limit;
+  return limit;
+}
+
+void sort_by_score(std::span<Candidate> candidates) {
+  // Stable, with ties in creation order: the result never depends on the sort's internals. The
+  // four children of a node are sorted in place (the same order, without a buffer).
+  if (candidates.size() > 4) {
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+    return;
+  }
+  for (std::size_t i = 1; i < candidates.size(); ++i) {
+    const Candidate moving = candidates[i];
+    std::size_t j = i;
+    for (; j > 0 && candidates[j - 1].score < moving.score; --j) candidates[j] = candidates[j - 1];
+    candidates[j] = moving;
+  }
 }
 
 // The least squared offset, in cells, over [low, low + width).
@@ -75,14 +100,15 @@ double least_square(int low, int width) {
 
 class Search {
  public:
-  Search(const PrecomputationStack& stack, const DiscreteScans& scans, const SearchWindow& window,
-         const BranchAndBoundOptions& options, const Pose2& initial)
+  Search(const PrecomputationStack& stack, const DiscreteScans& scans,
+         const BranchAndBoundOptions& options)
       : stack_(stack),
         scans_(scans),
-        window_cells_(static_cast<int>(std::ceil(window.linear_m / stack.resolution_m()))),
+        window_cells_(static_cast<int>(std::ceil(scans.window.linear_m / stack.resolution_m()))),
         best_score_(options.min_score),
         options_(options),
-        initial_(initial) {
+        initial_(scans.initial) {
+    const SearchWindow& window = scans.window;
     if (options.edge_penalty > 0.0) {
       const double cells = std::max(window_cells_, 1);
       linear_penalty_ = options.edge_penalty / (cells * cells);
@@ -101,7 +127,7 @@ class Search {
  private:
   // Depth-first: children in order of their bounds; a subtree is dropped as soon as its bound is
   // no better than the best leaf found (Algorithm 3).
-  void descend(std::vector<Candidate>& candidates) {
+  void descend(std::span<Candidate> candidates) {
     sort_by_score(candidates);
     for (const Candidate& candidate : candidates) {
       if (candidate.score <= best_score_) return;
@@ -113,17 +139,17 @@ class Search {
       }
       const int level = candidate.level - 1;
       const int half = 1 << level;
-      std::vector<Candidate> children;
-      children.reserve(4);
+      std::array<Candidate, 4> children;
+      std::size_t count = 0;
       for (int oy = 0; oy <= half; oy += half) {
         for (int ox = 0; ox <= half; ox += half) {
           const int dx = candidate.dx + ox;
           const int dy = candidate.dy + oy;
           if (dx > window_cells_ || dy > window_cells_) continue;
-          children.push_back(scored(candidate.angle, dx, dy, level));
+          children[count++] = scored(candidate.angle, dx, dy, level);
         }
       }
-      descend(children);
+      descend(std::span<Candidate>(children.data(), count));
     }
   }
 
@@ -131,7 +157,7 @@ class Search {
     const int top = stack_.depth() - 1;
     const int width = 1 << top;
     std::vector<Candidate> candidates;
-    for (std::size_t a = 0; a < scans_.cells.size(); ++a) {
+    for (std::size_t a = 0; a < scans_.angles.size(); ++a) {
       for (int dy = -window_cells_; dy <= window_cells_; dy += width) {
         for (int dx = -window_cells_; dx <= window_cells_; dx += width) {
           candidates.push_back(scored(static_cast<int>(a), dx, dy, top));
@@ -146,7 +172,7 @@ class Search {
     const double resolution = stack_.resolution_m();
     const Eigen::Vector2d position(initial_.x() + leaf.dx * resolution,
                                    initial_.y() + leaf.dy * resolution);
-    const double theta = scans_.angles_rad[static_cast<std::size_t>(leaf.angle)];
+    const double theta = scans_.angles[static_cast<std::size_t>(leaf.angle)].angle_rad;
     return (position - options_.excluded_pose->translation()).norm() <=
                options_.excluded_radius_m &&
            std::abs(normalize_angle(theta - options_.excluded_pose->theta())) <=
@@ -154,13 +180,21 @@ class Search {
   }
 
   // The bound of a node: the best score any of its offsets can reach, less the least penalty.
+  // A node that cannot beat the best score so far gets −∞ instead: it sorts after its siblings
+  // that can, and is dropped when reached, as it would be with its exact bound (the best score
+  // only rises), so the search visits the same nodes and returns the same pose.
   Candidate scored(int angle, int dx, int dy, int level) const {
     const auto a = static_cast<std::size_t>(angle);
+    const DiscreteScans::AtAngle& scan = scans_.angles[a];
     const int width = 1 << level;
-    const double offset = scans_.angle_offsets_rad[a];
+    const double offset = scan.offset_rad;
     const double penalty = linear_penalty_ * (least_square(dx, width) + least_square(dy, width)) +
                            angular_penalty_ * offset * offset;
-    return {angle, dx, dy, level, bound(stack_, scans_.cells[a], level, dx, dy) - penalty};
+    const std::size_t count = scan.cells.size();
+    const int sum = level_sum(stack_, scan, level, dx, dy, sum_limit(best_score_, penalty, count));
+    const double score =
+        sum < 0 ? -std::numeric_limits<double>::infinity() : score_of(sum, count) - penalty;
+    return {angle, dx, dy, level, score};
   }
 
   const PrecomputationStack& stack_;
@@ -234,18 +268,63 @@ std::size_t PrecomputationStack::bytes() const {
   return total;
 }
 
+DiscreteScans discretize_scans(const PrecomputationStack& stack,
+                               const std::vector<Eigen::Vector2d>& points, const Pose2& initial,
+                               const SearchWindow& window) {
+  const double resolution_m = stack.resolution_m();
+  DiscreteScans scans{initial, window, resolution_m, {}};
+  if (points.empty()) return scans;
+  double max_range = resolution_m;
+  for (const auto& p : points) max_range = std::max(max_range, p.norm());
+  // Hess et al. eq. 7: the step that moves a point at max_range by about one cell.
+  const double step = std::acos(
+      std::clamp(1.0 - resolution_m * resolution_m / (2.0 * max_range * max_range), -1.0, 1.0));
+  const bool full_circle = window.angular_rad >= std::numbers::pi;
+  const int half = full_circle ? static_cast<int>(std::ceil(std::numbers::pi / step))
+                               : static_cast<int>(std::ceil(window.angular_rad / step));
+  const int last = full_circle ? half - 1 : half;
+  const Cell& origin = stack.origin();
+  scans.angles.reserve(static_cast<std::size_t>(half + last + 1));
+  for (int a = -half; a <= last; ++a) {
+    DiscreteScans::AtAngle scan;
+    scan.angle_rad = initial.theta() + a * step;
+    scan.offset_rad = a * step;
+    const Pose2 pose(initial.translation(), scan.angle_rad);
+    // pose * p, with the rotation taken once per angle instead of once per point.
+    const Eigen::Matrix2d rotation = pose.rotation();
+    scan.cells.reserve(points.size());
+    for (const auto& p : points) {
+      const Cell c = cell_of(pose.translation() + rotation * p, resolution_m);
+      scan.cells.push_back({c.x - origin.x, c.y - origin.y});
+    }
+    scan.min_cell = scan.max_cell = scan.cells.front();
+    for (const Cell& c : scan.cells) {
+      scan.min_cell = {std::min(scan.min_cell.x, c.x), std::min(scan.min_cell.y, c.y)};
+      scan.max_cell = {std::max(scan.max_cell.x, c.x), std::max(scan.max_cell.y, c.y)};
+    }
+    scans.angles.push_back(std::move(scan));
+  }
+  return scans;
+}
+
+std::optional<BranchAndBoundMatch> branch_and_bound_search(const PrecomputationStack& stack,
+                                                           const DiscreteScans& scans,
+                                                           const BranchAndBoundOptions& options) {
+  if (scans.angles.empty()) return std::nullopt;
+  const std::optional<Candidate> best = Search(stack, scans, options).run();
+  if (!best) return std::nullopt;
+  const DiscreteScans::AtAngle& scan = scans.angles[static_cast<std::size_t>(best->angle)];
+  const double resolution = scans.resolution_m;
+  return BranchAndBoundMatch{
+      Pose2(scans.initial.x() + best->dx * resolution, scans.initial.y() + best->dy * resolution,
+            scan.angle_rad),
+      score_of(level_sum(stack, scan, 0, best->dx, best->dy, -1), scan.cells.size())};
+}
+
 std::optional<BranchAndBoundMatch> branch_and_bound_search(
     const PrecomputationStack& stack, const std::vector<Eigen::Vector2d>& points,
     const Pose2& initial, const SearchWindow& window, const BranchAndBoundOptions& options) {
-  if (points.empty()) return std::nullopt;
-  const double resolution = stack.resolution_m();
-  const DiscreteScans scans = discretize(points, initial, window, resolution);
-  const std::optional<Candidate> best = Search(stack, scans, window, options, initial).run();
-  if (!best) return std::nullopt;
-  const auto a = static_cast<std::size_t>(best->angle);
-  return BranchAndBoundMatch{Pose2(initial.x() + best->dx * resolution,
-                                   initial.y() + best->dy * resolution, scans.angles_rad[a]),
-                             bound(stack, scans.cells[a], 0, best->dx, best->dy)};
+  return branch_and_bound_search(stack, discretize_scans(stack, points, initial, window), options);
 }
 
 }  // namespace laserslam

@@ -49,6 +49,16 @@ class PrecomputationStack {
   }
   std::size_t bytes() const;
 
+  // The raw grid of a level, row-major from origin() over width() × height() cells, and what
+  // every cell outside it holds (for the search's inner loop, which checks bounds once per scan).
+  const std::uint8_t* level_data(int level) const {
+    return levels_[static_cast<std::size_t>(level)].data();
+  }
+  const Cell& origin() const { return origin_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  std::uint8_t outside_value() const { return outside_; }
+
  private:
   double resolution_m_ = 0.05;
   std::uint8_t outside_ = 0;
@@ -77,6 +87,26 @@ struct BranchAndBoundOptions {
   double excluded_radius_rad = 0.0;
 };
 
+// The points rotated to every angle step of a search and discretised to the cells of a stack
+// (Cartographer's DiscreteScans): made once for a scan, a guess and a window, and searched as
+// often as the options change (a match, then its rival).
+struct DiscreteScans {
+  struct AtAngle {
+    double angle_rad = 0.0;
+    double offset_rad = 0.0;  // from the initial heading
+    std::vector<Cell> cells;  // in the stack's index frame (origin() at (0, 0))
+    Cell min_cell;            // their bounding box
+    Cell max_cell;
+  };
+  Pose2 initial;
+  SearchWindow window;
+  double resolution_m = 0.05;
+  std::vector<AtAngle> angles;
+};
+DiscreteScans discretize_scans(const PrecomputationStack& stack,
+                               const std::vector<Eigen::Vector2d>& points, const Pose2& initial,
+                               const SearchWindow& window);
+
 // The best pose within `window` around `initial` of the points (base frame) in the map of
 // `stack`, scoring at least `min_score`, by depth-first branch and bound over the window's cell
 // offsets at every angle step (Hess et al. 2016, Algorithm 3): exact on the cell lattice, and
@@ -86,5 +116,9 @@ struct BranchAndBoundOptions {
 std::optional<BranchAndBoundMatch> branch_and_bound_search(
     const PrecomputationStack& stack, const std::vector<Eigen::Vector2d>& points,
     const Pose2& initial, const SearchWindow& window, const BranchAndBoundOptions& options);
+// The same search over scans already discretised (empty scans: nullopt).
+std::optional<BranchAndBoundMatch> branch_and_bound_search(const PrecomputationStack& stack,
+                                                           const DiscreteScans& scans,
+                                                           const BranchAndBoundOptions& options);
 
 }  // namespace laserslam

@@ -83,8 +83,8 @@ std::optional<LoopClosureMatch> match_in_submap(const std::vector<Eigen::Vector2
   BranchAndBoundOptions search;
   search.min_score = options.min_search_score;
   search.edge_penalty = options.edge_penalty;
-  const std::optional<BranchAndBoundMatch> found =
-      branch_and_bound_search(stack, points, local_guess, window, search);
+  const DiscreteScans scans = discretize_scans(stack, points, local_guess, window);
+  const std::optional<BranchAndBoundMatch> found = branch_and_bound_search(stack, scans, search);
   if (!found) return std::nullopt;
   if (options.ambiguity_ratio < 1.0) {
     BranchAndBoundOptions rival;
@@ -93,7 +93,7 @@ std::optional<LoopClosureMatch> match_in_submap(const std::vector<Eigen::Vector2
     rival.excluded_pose = found->pose;
     rival.excluded_radius_m = options.ambiguity_radius_m;
     rival.excluded_radius_rad = options.ambiguity_radius_rad;
-    if (branch_and_bound_search(stack, points, local_guess, window, rival)) return std::nullopt;
+    if (branch_and_bound_search(stack, scans, rival)) return std::nullopt;
   }
   const ScanMatch refined = matcher.match(submap.field(), points, found->pose, SearchWindow{});
   if (!refined.valid) return std::nullopt;
