@@ -284,7 +284,7 @@ DiscreteScans discretize_scans(const PrecomputationStack& stack,
                                : static_cast<int>(std::ceil(window.angular_rad / step));
   const int last = full_circle ? half - 1 : half;
   const Cell& origin = stack.origin();
-  scans.angles.reserve(static_cast<std::size_t>(half + last + 1));
+  scans.angles.reserve(static_cast<std::size_t>(half) + static_cast<std::size_t>(last) + 1);
   for (int a = -half; a <= last; ++a) {
     DiscreteScans::AtAngle scan;
     scan.angle_rad = initial.theta() + a * step;

@@ -94,17 +94,93 @@ double RobustKernel::weight(double s) const {
   return 1.0;
 }
 
+// The normal equations' sparse structure for one graph: H's pattern (that of the triplets
+// linearize() makes, always in the same order), where each triplet's value goes, and the
+// solver's symbolic factorisation of the damped H. Filling the values in triplet order, the
+// first assigned and the rest added, sums each entry exactly as setFromTriplets does, so the
+// matrix, and every step, is the same bit for bit.
+struct PoseGraph::Assembly {
+  Eigen::SparseMatrix<double> h;
+  Eigen::SparseMatrix<double> damped;
+  std::vector<Eigen::Index> slots;
+  std::vector<bool> first;
+  std::vector<Eigen::Index> diagonal;  // −1 where H has no entry (set by coeffRef instead)
+  bool full_diagonal = true;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  bool analysed = false;
+
+  Assembly(Eigen::Index n, const std::vector<Eigen::Triplet<double>>& triplets)
+      : h(n, n), slots(triplets.size()), first(triplets.size()), diagonal(n, -1) {
+    h.setFromTriplets(triplets.begin(), triplets.end());
+    std::vector<bool> seen(static_cast<std::size_t>(h.nonZeros()), false);
+    for (std::size_t k = 0; k < triplets.size(); ++k) {
+      slots[k] = slot(triplets[k].row(), triplets[k].col());
+      first[k] = !seen[static_cast<std::size_t>(slots[k])];
+      seen[static_cast<std::size_t>(slots[k])] = true;
+    }
+    for (Eigen::Index i = 0; i < n; ++i) {
+      diagonal[static_cast<std::size_t>(i)] = slot(i, i);
+      full_diagonal = full_diagonal && diagonal[static_cast<std::size_t>(i)] >= 0;
+    }
+    damped = h;
+  }
+
+  Eigen::Index slot(Eigen::Index row, Eigen::Index column) const {
+    const int* begin = h.innerIndexPtr() + h.outerIndexPtr()[column];
+    const int* end = h.innerIndexPtr() + h.outerIndexPtr()[column + 1];
+    const int* found = std::lower_bound(begin, end, static_cast<int>(row));
+    if (found == end || *found != row) return -1;
+    return static_cast<Eigen::Index>(found - h.innerIndexPtr());
+  }
+
+  void fill(const std::vector<Eigen::Triplet<double>>& triplets) {
+    double* values = h.valuePtr();
+    for (std::size_t k = 0; k < triplets.size(); ++k) {
+      double& value = values[slots[k]];
+      value = first[k] ? triplets[k].value() : value + triplets[k].value();
+    }
+  }
+
+  // H + λ I, as copying H and adding λ to its diagonal entries gives it.
+  const Eigen::SparseMatrix<double>& damp(double damping) {
+    if (!full_diagonal) {
+      damped = h;
+      for (Eigen::Index i = 0; i < h.rows(); ++i) damped.coeffRef(i, i) += damping;
+      return damped;
+    }
+    std::copy(h.valuePtr(), h.valuePtr() + h.nonZeros(), damped.valuePtr());
+    for (const Eigen::Index i : diagonal) damped.valuePtr()[i] += damping;
+    return damped;
+  }
+};
+
+PoseGraph::PoseGraph() = default;
+PoseGraph::~PoseGraph() = default;
+PoseGraph::PoseGraph(PoseGraph&&) noexcept = default;
+PoseGraph& PoseGraph::operator=(PoseGraph&&) noexcept = default;
+PoseGraph::PoseGraph(const PoseGraph& other)
+    : poses_(other.poses_), fixed_(other.fixed_), constraints_(other.constraints_) {}
+PoseGraph& PoseGraph::operator=(const PoseGraph& other) {
+  if (this != &other) *this = PoseGraph(other);
+  return *this;
+}
+
 std::size_t PoseGraph::add_node(const Pose2& initial) {
+  assembly_.reset();
   poses_.push_back(initial);
   fixed_.push_back(false);
   return poses_.size() - 1;
 }
 
-void PoseGraph::set_fixed(std::size_t node, bool fixed) { fixed_[node] = fixed; }
+void PoseGraph::set_fixed(std::size_t node, bool fixed) {
+  assembly_.reset();
+  fixed_[node] = fixed;
+}
 
 std::size_t PoseGraph::add_relative(std::size_t from, std::size_t to, const Pose2& measurement,
                                     const Eigen::Matrix3d& information,
                                     const RobustKernel& kernel) {
+  assembly_.reset();
   constraints_.push_back({from, to, false, measurement, information, kernel});
   return constraints_.size() - 1;
 }
@@ -112,6 +188,7 @@ std::size_t PoseGraph::add_relative(std::size_t from, std::size_t to, const Pose
 std::size_t PoseGraph::add_absolute(std::size_t node, const Pose2& measurement,
                                     const Eigen::Matrix3d& information,
                                     const RobustKernel& kernel) {
+  assembly_.reset();
   constraints_.push_back({node, node, true, measurement, information, kernel});
   return constraints_.size() - 1;
 }
@@ -151,6 +228,13 @@ struct PoseGraph::Linearization {
   Eigen::VectorXd gradient;  // b
   double cost = 0.0;
 };
+
+PoseGraph::Assembly& PoseGraph::assembly(const Linearization& lin) {
+  const auto n = static_cast<Eigen::Index>(3 * poses_.size());
+  if (!assembly_) assembly_ = std::make_unique<Assembly>(n, lin.triplets);
+  assembly_->fill(lin.triplets);
+  return *assembly_;
+}
 
 PoseGraph::Linearization PoseGraph::linearize() const {
   Linearization lin;
@@ -209,27 +293,26 @@ PoseGraphSolveSummary PoseGraph::solve(const PoseGraphSolveOptions& options) {
   const auto n = static_cast<Eigen::Index>(3 * poses_.size());
   summary.cost_before = summary.cost_after = cost();
   if (n == 0) return summary;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
-  bool analysed = false;
   double damping = -1.0;  // relative λ; set from the first system's diagonal
   for (; summary.iterations < options.max_iterations; ++summary.iterations) {
     const Linearization lin = linearize();
-    Eigen::SparseMatrix<double> h(n, n);
-    h.setFromTriplets(lin.triplets.begin(), lin.triplets.end());
-    const Eigen::VectorXd diagonal = h.diagonal();
+    Assembly& system = assembly(lin);
+    const Eigen::VectorXd diagonal = system.h.diagonal();
     if (damping < 0.0) damping = options.initial_damping * diagonal.maxCoeff();
     bool improved = false;
     // Levenberg-Marquardt: raise λ until the step lowers the robust cost (at most 10 times).
     for (int attempt = 0; attempt < 10 && !improved; ++attempt) {
-      Eigen::SparseMatrix<double> damped = h;
-      for (Eigen::Index i = 0; i < n; ++i) damped.coeffRef(i, i) += damping;
-      if (!analysed) {
-        solver.analyzePattern(damped);
-        analysed = true;
+      const Eigen::SparseMatrix<double>& damped = system.damp(damping);
+      // The ordering depends on the pattern only, which stays while the graph's structure does.
+      if (!system.analysed) {
+        system.solver.analyzePattern(damped);
+        system.analysed = true;
       }
-      solver.factorize(damped);
-      if (solver.info() != Eigen::Success) throw std::runtime_error("pose graph: singular system");
-      const Eigen::VectorXd step = solver.solve(-lin.gradient);
+      system.solver.factorize(damped);
+      if (system.solver.info() != Eigen::Success) {
+        throw std::runtime_error("pose graph: singular system");
+      }
+      const Eigen::VectorXd step = system.solver.solve(-lin.gradient);
       const std::vector<Pose2> before = poses_;
       double largest = 0.0;
       for (std::size_t i = 0; i < poses_.size(); ++i) {
@@ -258,13 +341,10 @@ PoseGraphSolveSummary PoseGraph::solve(const PoseGraphSolveOptions& options) {
 }
 
 int PoseGraph::optimize(int iterations) {
-  const auto n = static_cast<Eigen::Index>(3 * poses_.size());
   int done = 0;
   for (; done < iterations; ++done) {
     const Linearization lin = linearize();
-    Eigen::SparseMatrix<double> h(n, n);
-    h.setFromTriplets(lin.triplets.begin(), lin.triplets.end());
-    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(h);
+    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(assembly(lin).h);
     if (solver.info() != Eigen::Success) throw std::runtime_error("pose graph: singular system");
     const Eigen::VectorXd step = solver.solve(-lin.gradient);
     double largest = 0.0;

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -61,6 +62,13 @@ struct PoseGraphSolveSummary {
 // the graph in the map frame.
 class PoseGraph {
  public:
+  PoseGraph();
+  ~PoseGraph();
+  PoseGraph(PoseGraph&&) noexcept;
+  PoseGraph& operator=(PoseGraph&&) noexcept;
+  PoseGraph(const PoseGraph& other);
+  PoseGraph& operator=(const PoseGraph& other);
+
   std::size_t add_node(const Pose2& initial);
   void set_pose(std::size_t node, const Pose2& pose) { poses_[node] = pose; }
   void set_fixed(std::size_t node, bool fixed = true);
@@ -105,12 +113,17 @@ class PoseGraph {
     RobustKernel kernel;
   };
   struct Linearization;
+  struct Assembly;
   Linearization linearize() const;
+  Assembly& assembly(const Linearization& lin);
   Eigen::Vector3d error(const Constraint& constraint) const;
 
   std::vector<Pose2> poses_;
   std::vector<bool> fixed_;
   std::vector<Constraint> constraints_;
+  // The structure of the normal equations and its symbolic factorisation, kept from one solve
+  // to the next while no node or constraint is added (the robust kernels may change).
+  std::unique_ptr<Assembly> assembly_;
 };
 
 }  // namespace laserslam
