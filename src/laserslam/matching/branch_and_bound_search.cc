@@ -20,13 +20,25 @@ struct Candidate {
   int dy = 0;
   int level = 0;
   double score = 0.0;
+  int slot = 0;  // which of its parent's children (where its running sums are kept)
+};
+
+constexpr std::size_t kChunk = 16;  // cells summed between two checks of the early stop
+
+// Running sums of a node's bound after each chunk of its cells. A child covers part of its
+// parent's offsets at one level lower, so at every cell its value is at most the parent's
+// (eq. 14): the parent's sum over the cells left bounds the child's.
+struct ChunkSums {
+  std::vector<int> running;
 };
 
 // The sum of level `level` at the cells shifted by (dx, dy); the bounds of the stack are checked
 // once for the whole scan when its bounding box lies inside. Stops early, returning −1, once the
-// cells left cannot lift the sum above `limit` even at 255 each (limit −1: never).
+// cells left cannot lift the sum above `limit` (limit −1: never): at most 255 each, or what the
+// parent's running sums (if given) leave for them. Writes its own running sums to `out`.
 int level_sum(const PrecomputationStack& stack, const DiscreteScans::AtAngle& scan, int level,
-              int dx, int dy, int limit) {
+              int dx, int dy, int limit, const ChunkSums* parent = nullptr,
+              ChunkSums* out = nullptr) {
   const std::uint8_t* data = stack.level_data(level);
   const int width = stack.width();
   const int height = stack.height();
@@ -34,9 +46,10 @@ int level_sum(const PrecomputationStack& stack, const DiscreteScans::AtAngle& sc
                       scan.max_cell.x + dx < width && scan.max_cell.y + dy < height;
   const std::uint8_t outside = stack.outside_value();
   const std::size_t count = scan.cells.size();
-  constexpr std::size_t kChunk = 16;
+  const int parent_total = parent != nullptr ? parent->running.back() : 0;
+  if (out != nullptr) out->running.resize((count + kChunk - 1) / kChunk);
   int sum = 0;
-  for (std::size_t begin = 0; begin < count; begin += kChunk) {
+  for (std::size_t begin = 0, chunk = 0; begin < count; begin += kChunk, ++chunk) {
     const std::size_t end = std::min(count, begin + kChunk);
     if (inside) {
       for (std::size_t k = begin; k < end; ++k) {
@@ -54,7 +67,10 @@ int level_sum(const PrecomputationStack& stack, const DiscreteScans::AtAngle& sc
                           static_cast<std::size_t>(x)];
       }
     }
-    if (sum + 255 * static_cast<int>(count - end) <= limit) return -1;
+    if (out != nullptr) out->running[chunk] = sum;
+    const int rest = parent != nullptr ? parent_total - parent->running[chunk]
+                                       : 255 * static_cast<int>(count - end);
+    if (sum + rest <= limit) return -1;
   }
   return sum;
 }
@@ -139,6 +155,11 @@ class Search {
       }
       const int level = candidate.level - 1;
       const int half = 1 << level;
+      // A root's running sums are not kept (there are many roots); a lower node's are.
+      const ChunkSums* parent =
+          candidate.level < stack_.depth() - 1
+              ? &sums_[static_cast<std::size_t>(candidate.level)][candidate.slot]
+              : nullptr;
       std::array<Candidate, 4> children;
       std::size_t count = 0;
       for (int oy = 0; oy <= half; oy += half) {
@@ -146,7 +167,10 @@ class Search {
           const int dx = candidate.dx + ox;
           const int dy = candidate.dy + oy;
           if (dx > window_cells_ || dy > window_cells_) continue;
-          children[count++] = scored(candidate.angle, dx, dy, level);
+          children[count] = scored(candidate.angle, dx, dy, level, parent,
+                                   &sums_[static_cast<std::size_t>(level)][count]);
+          children[count].slot = static_cast<int>(count);
+          ++count;
         }
       }
       descend(std::span<Candidate>(children.data(), count));
@@ -183,7 +207,8 @@ class Search {
   // A node that cannot beat the best score so far gets −∞ instead: it sorts after its siblings
   // that can, and is dropped when reached, as it would be with its exact bound (the best score
   // only rises), so the search visits the same nodes and returns the same pose.
-  Candidate scored(int angle, int dx, int dy, int level) const {
+  Candidate scored(int angle, int dx, int dy, int level, const ChunkSums* parent = nullptr,
+                   ChunkSums* out = nullptr) const {
     const auto a = static_cast<std::size_t>(angle);
     const DiscreteScans::AtAngle& scan = scans_.angles[a];
     const int width = 1 << level;
@@ -191,7 +216,8 @@ class Search {
     const double penalty = linear_penalty_ * (least_square(dx, width) + least_square(dy, width)) +
                            angular_penalty_ * offset * offset;
     const std::size_t count = scan.cells.size();
-    const int sum = level_sum(stack_, scan, level, dx, dy, sum_limit(best_score_, penalty, count));
+    const int sum =
+        level_sum(stack_, scan, level, dx, dy, sum_limit(best_score_, penalty, count), parent, out);
     const double score =
         sum < 0 ? -std::numeric_limits<double>::infinity() : score_of(sum, count) - penalty;
     return {angle, dx, dy, level, score};
@@ -206,6 +232,10 @@ class Search {
   const BranchAndBoundOptions& options_;
   Pose2 initial_;
   std::optional<Candidate> best_;
+  // The running sums of the children being searched, per level (a node's children at level
+  // h are scored before the search goes deeper, which only writes levels below h).
+  std::vector<std::array<ChunkSums, 4>> sums_ =
+      std::vector<std::array<ChunkSums, 4>>(static_cast<std::size_t>(stack_.depth()));
 };
 
 }  // namespace
