@@ -6,8 +6,8 @@
 #include <string>
 
 #include "laserslam/common/error.h"
-#include "laserslam/pipelines/lawn_truth.h"
-#include "laserslam/pipelines/slam_state.h"
+#include "laserslam/pipelines/lawn/lawn_truth.h"
+#include "laserslam/pipelines/slam/slam_state.h"
 #include "support/input_error.h"
 #include "support/test_support.h"
 
