@@ -9,8 +9,8 @@
 //
 //   live_latency_runner [--seconds S] [--particles N] [--queue N] [--only slam|headslam|navigate]
 //
-// --queue: how many scans may wait for the estimator (live.queue_scans, default 1) before the
-// oldest is dropped; a deeper queue absorbs the filter's costly update scans at some latency.
+// --queue: how many scans may wait for the estimator (live.queue_scans, default 25) before the
+// oldest is dropped; a queue of 1 drops the scans that arrive during a filter update.
 //
 // On a shared machine the wall-clock latencies and drop counts are "under load" figures; the
 // CPU time per processed scan (driver, recording, estimator; the emulator's thread apart) is the
@@ -239,7 +239,7 @@ void run_navigate_live(double seconds, std::size_t particles) {
 int main(int argc, char** argv) {
   double seconds = 20.0;
   std::size_t particles = 30;
-  std::size_t queue = 1;
+  std::size_t queue = LiveSlamOptions{}.queue_scans;
   std::string only;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (std::strcmp(argv[i], "--seconds") == 0) seconds = std::atof(argv[i + 1]);

@@ -36,11 +36,13 @@ void LiveConsole::clear_line() {
   drawn_ = false;
 }
 
+bool LiveConsole::status_due() const {
+  return progress_ && (last_status_s_ < 0.0 || monotonic_seconds() - last_status_s_ >= 0.2);
+}
+
 void LiveConsole::status(const std::string& text) {
-  if (!progress_) return;
-  const double now = monotonic_seconds();
-  if (last_status_s_ >= 0.0 && now - last_status_s_ < 0.2) return;
-  last_status_s_ = now;
+  if (!status_due()) return;
+  last_status_s_ = monotonic_seconds();
   clear_line();
   std::fputs(("\r" + text).c_str(), stderr);
   drawn_ = true;

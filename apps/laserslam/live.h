@@ -23,6 +23,9 @@ class LiveConsole {
   LiveConsole& operator=(const LiveConsole&) = delete;
 
   void status(const std::string& text);
+  // Whether status() would draw now (a TTY, and the last line is old enough): what the line
+  // says need only be worked out then.
+  bool status_due() const;
   void event(const DeviceEvent& event);
   void finish();
 

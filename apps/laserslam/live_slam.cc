@@ -20,7 +20,7 @@ void LiveArguments::add_to(CLI::App& command, bool snapshots) {
     // navigate takes no such options: its control loop takes the newest scan each cycle.
     command.add_option("--queue", live.queue_scans,
                        "With --sensor: scans that may wait for the filter before the oldest is "
-                       "dropped (default 1; more absorbs its costly update scans, at latency)");
+                       "dropped (default 25: the scans during a filter update wait for it)");
   }
   command.add_option("--device-set", device_overrides,
                      "With --sensor: a device option, e.g. --device-set reconnect.max_attempts=3");
@@ -44,13 +44,15 @@ LiveDevice::LiveDevice(const LiveArguments& arguments, bool quiet, DeviceOptions
 }
 
 void LiveDevice::status(const std::string& what, const LiveSlamProgress& p) {
+  if (!console_.status_due()) return;
+  const auto [map_width_m, map_height_m] = map_size_m(p);
   const double elapsed = monotonic_seconds() - start_s_;
   char text[240];
   std::snprintf(text, sizeof(text),
                 "%s %s: %zu scans, %.1f scans/s, %zu dropped, map %.0f x %.0f m", what.c_str(),
                 sensor_.c_str(), p.received,
                 elapsed > 0 ? static_cast<double>(p.processed) / elapsed : 0.0, p.dropped,
-                p.map_width_m, p.map_height_m);
+                map_width_m, map_height_m);
   console_.status(text);
 }
 

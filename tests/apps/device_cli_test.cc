@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <cmath>
 #include <thread>
 
 #include "background_cli.h"
@@ -61,6 +62,64 @@ TEST(DeviceCli, SigintLeavesACompleteValidLog) {
   EXPECT_EQ(scans.size(), reported);
   EXPECT_EQ(testing::read_text_file(log).back(), '\n');
   for (const auto& scan : scans) EXPECT_EQ(scan.size(), 682u);
+}
+
+// The same stream twice (same scenario seed, device clock): into a CARMEN log until 20 scans,
+// and into an MCAP log until SIGINT. The MCAP log is complete (summary, closing magic) and holds
+// the CARMEN log's scans: same stamps, geometry and ranges (float32 in sensor_msgs/LaserScan).
+TEST(DeviceCli, RecordsAnMcapLogValidAfterSigintWithTheScansOfTheClfRecording) {
+  testing::TemporaryDirectory dir;
+  const std::vector<std::string> serve = {
+      "sim",    "--scenario", "wheelchair-outdoor", "--serve", "lms1xx", "--port", "0",
+      "--seed", "3",          "--time-scale",       "2"};
+  const auto clf_log = dir / "run.clf";
+  const auto mcap_log = dir / "run.mcap";
+  {
+    BackgroundCli emulator(serve);
+    const std::string uri = served_uri(emulator);
+    ASSERT_FALSE(uri.empty()) << emulator.error_output();
+    const auto result = testing::run_cli({"record", "--sensor", uri + "?clock=device", "--out",
+                                          clf_log.string(), "--max-scans", "20"});
+    ASSERT_EQ(result.exit_code, 0) << result.error;
+  }
+  std::size_t reported = 0;
+  {
+    BackgroundCli emulator(serve);
+    const std::string uri = served_uri(emulator);
+    ASSERT_FALSE(uri.empty()) << emulator.error_output();
+    BackgroundCli recorder({"record", "--sensor", uri + "?clock=device", "--out", mcap_log.string(),
+                            "--flush-interval", "0.05"});
+    // Readable while it grows (whole chunks only), then interrupted.
+    for (int i = 0; i < 300 && read_scans(mcap_log).size() < 20; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    recorder.signal(SIGINT);
+    ASSERT_EQ(recorder.wait(10.0), 0) << recorder.error_output();
+    const auto summary = recorder.read_line(1.0);
+    ASSERT_TRUE(summary);
+    reported = std::stoul(*summary);
+  }
+  const std::string bytes = testing::read_text_file(mcap_log);
+  const std::string magic = "\x89MCAP0\r\n";
+  ASSERT_GT(bytes.size(), 2 * magic.size());
+  EXPECT_EQ(bytes.substr(0, magic.size()), magic);
+  EXPECT_EQ(bytes.substr(bytes.size() - magic.size()), magic);  // closed: footer and magic
+  const auto clf = read_scans(clf_log);
+  const auto mcap = read_scans(mcap_log);
+  ASSERT_EQ(clf.size(), 20u);
+  ASSERT_GE(mcap.size(), 20u);
+  EXPECT_EQ(mcap.size(), reported);
+  for (std::size_t i = 0; i < clf.size(); ++i) {
+    EXPECT_NEAR(mcap[i].timestamp_s, clf[i].timestamp_s, 1e-6) << i;
+    EXPECT_NEAR(mcap[i].angle_min_rad, clf[i].angle_min_rad, 1e-6) << i;
+    EXPECT_NEAR(mcap[i].angle_increment_rad, clf[i].angle_increment_rad, 1e-6) << i;
+    ASSERT_EQ(mcap[i].size(), clf[i].size()) << i;
+    EXPECT_EQ(mcap[i].hit_count(), clf[i].hit_count()) << i;
+    for (std::size_t b = 0; b < clf[i].size(); ++b) {
+      if (!std::isfinite(clf[i].ranges_m[b])) continue;
+      ASSERT_NEAR(mcap[i].ranges_m[b], clf[i].ranges_m[b], 1e-5) << i << " " << b;
+    }
+  }
 }
 
 TEST(DeviceCli, FaultsAreReportedAndRecordingGoesOn) {

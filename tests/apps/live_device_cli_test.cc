@@ -244,7 +244,7 @@ TEST(LiveDeviceCli, RecordWithImuMergesTheLoggersSamplesInTimeOrderAndHeadslamRe
   testing::expect_path_matches_tum(run, out / "trajectory.tum");
 }
 
-TEST(LiveDeviceCli, HeadslamOnASensorRefusesTheLivePageBeforeConnecting) {
+TEST(LiveDeviceCli, HeadslamAndSlamOnASensorRefuseTheLivePageBeforeConnecting) {
   testing::TemporaryDirectory dir;
   const auto out = dir / "helmet";
   const auto result =
@@ -253,6 +253,11 @@ TEST(LiveDeviceCli, HeadslamOnASensorRefusesTheLivePageBeforeConnecting) {
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.error.find("--serve: not with --sensor"), std::string::npos) << result.error;
   EXPECT_FALSE(std::filesystem::exists(out));
+  const auto slam = run_cli({"slam", "--sensor", "lms1xx://127.0.0.1:1", "--serve", "0", "--out",
+                             (dir / "slam").string(), "--quiet"});
+  EXPECT_EQ(slam.exit_code, 2);
+  EXPECT_NE(slam.error.find("--serve: not with --sensor"), std::string::npos) << slam.error;
+  EXPECT_FALSE(std::filesystem::exists(dir / "slam"));
 }
 
 // A short seeded task on wheelchair-outdoor, as --start X,Y,DEG and --goal X,Y.

@@ -1,13 +1,13 @@
-// laserslam record --sensor URI [--imu IMU.log] --out FILE.clf [--duration S] [--max-scans N]: a
-// live sensor's scans written to a CARMEN log as they arrive, with the IMU samples an IMU logger
-// writes beside the scanner merged in time order.
+// laserslam record --sensor URI [--imu IMU.log] --out FILE.clf|FILE.mcap [--duration S]
+// [--max-scans N]: a live sensor's scans written to a CARMEN or ROS 2 MCAP log as they arrive,
+// with the IMU samples an IMU logger writes beside the scanner merged in time order.
 #include <cstdio>
 
 #include "cli.h"
 #include "commands.h"
 #include "laserslam/devices/device_source.h"
-#include "laserslam/io/carmen_log_appender.h"
 #include "laserslam/io/imu_log_follower.h"
+#include "laserslam/io/log_appender.h"
 #include "live.h"
 
 namespace laserslam::cli {
@@ -28,7 +28,7 @@ struct RecordArguments {
 // The IMU logger's samples up to the end of the recording: read on until the log passes the last
 // scan (or imu_wait_s went by, said on stderr), then everything it holds.
 std::size_t finish_imu(ImuLogFollower& imu, double last_scan_s, const RecordArguments& arguments,
-                       CarmenLogAppender& log, LiveConsole& console) {
+                       LogAppender& log, LiveConsole& console) {
   ImuLogFollower::Rest rest = imu.take_rest(last_scan_s, arguments.imu_wait_s);
   for (const ImuSample& sample : rest.samples) log.append(sample);
   if (!rest.covered) {
@@ -43,9 +43,6 @@ std::size_t finish_imu(ImuLogFollower& imu, double last_scan_s, const RecordArgu
 }
 
 void check_record_arguments(const RecordArguments& arguments) {
-  if (arguments.out.size() >= 5 && arguments.out.substr(arguments.out.size() - 5) == ".mcap") {
-    throw ConfigError("--out", "MCAP recording is not available yet: write a .clf (CARMEN) log");
-  }
   if (!arguments.imu.empty() && arguments.imu == arguments.out) {
     throw ConfigError("--imu", "is the file --out writes");
   }
@@ -58,9 +55,11 @@ void run_record(const RecordArguments& arguments) {
   const SensorUri uri = parse_sensor_uri(arguments.sensor);
   const std::atomic<bool>& stop = install_stop_signals();
   LiveConsole console(!arguments.quiet);
-  CarmenLogAppender log(arguments.out, arguments.flush_interval_s);
-  log.comment("recorded by laserslam record --sensor " + arguments.sensor +
-              (arguments.imu.empty() ? "" : " --imu " + arguments.imu));
+  const std::unique_ptr<LogAppender> log_file =
+      open_log_appender(arguments.out, arguments.flush_interval_s,
+                        "recorded by laserslam record --sensor " + arguments.sensor +
+                            (arguments.imu.empty() ? "" : " --imu " + arguments.imu));
+  LogAppender& log = *log_file;
   GrowingLog imu_log(arguments.imu);
   std::optional<ImuLogFollower> imu;
   if (!arguments.imu.empty()) imu.emplace(imu_log);
@@ -107,13 +106,18 @@ void run_record(const RecordArguments& arguments) {
 void add_record_command(CLI::App& app) {
   auto arguments = std::make_shared<RecordArguments>();
   CLI::App* command = app.add_subcommand(
-      "record", "Record a live laser scanner (LMS1xx, LMS200, URG/UST) to a CARMEN log");
+      "record",
+      "Record a live laser scanner (LMS1xx, LMS200, URG/UST) to a CARMEN or ROS 2 MCAP log");
   command
       ->add_option("--sensor", arguments->sensor,
                    "Sensor URI: lms1xx://HOST[:PORT], lms200:///dev/TTY[?baud=38400], "
                    "urg:///dev/TTY or urg://HOST[:PORT] (docs/devices.md)")
       ->required();
-  command->add_option("--out", arguments->out, "Log file to write (.clf)")->required();
+  command
+      ->add_option("--out", arguments->out,
+                   "Log file to write: .mcap a ROS 2 MCAP log (sensor_msgs/LaserScan on /scan, "
+                   "sensor_msgs/Imu on /imu), else a CARMEN log (.clf)")
+      ->required();
   command->add_option("--imu", arguments->imu,
                       "An IMU logger's CARMEN log while it is being written (plain text, read as "
                       "it grows): its IMU samples go into --out in time order with the scans");

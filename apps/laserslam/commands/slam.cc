@@ -137,6 +137,8 @@ void add_slam_command(CLI::App& app) {
     if (arguments->no_odometry) options.slam.motion_source = MotionSource::kNone;
     options.validate();
     if (arguments->live.enabled()) {
+      // The live front end does not feed the page yet: refused rather than silently unserved.
+      if (arguments->serve.port >= 0) throw ConfigError("--serve", "not with --sensor (yet)");
       run_live_slam(arguments->live, options, arguments->out, arguments->quiet);
       return;
     }

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <string>
 
+#include "laserslam/io/log_appender.h"
 #include "laserslam/sensors/measurement.h"
 
 namespace laserslam {
@@ -14,19 +15,19 @@ namespace laserslam {
 // moment: a kill loses at most the last interval, never leaves a torn record. close() (or the
 // destructor) flushes and syncs. Unlike CarmenWriter there is no temporary file: a recording
 // must be visible and valid while it grows.
-class CarmenLogAppender {
+class CarmenLogAppender : public LogAppender {
  public:
   explicit CarmenLogAppender(std::filesystem::path path, double flush_interval_s = 0.5,
                              double flaser_range_max_m = 40.0);
-  ~CarmenLogAppender();
+  ~CarmenLogAppender() override;
   CarmenLogAppender(const CarmenLogAppender&) = delete;
   CarmenLogAppender& operator=(const CarmenLogAppender&) = delete;
 
-  void append(const Measurement& measurement);
+  void append(const Measurement& measurement) override;
   void comment(const std::string& text);
   // Writes what is buffered (whole lines). Throws OutputError.
-  void flush();
-  void close();
+  void flush() override;
+  void close() override;
   std::size_t records() const { return records_; }
   const std::filesystem::path& path() const { return path_; }
 

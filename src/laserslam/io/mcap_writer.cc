@@ -87,6 +87,11 @@ void Writer::flush_chunk() {
   chunk_indexes_by_channel_.clear();
 }
 
+void Writer::flush() {
+  flush_chunk();
+  out_.flush();
+}
+
 void Writer::finish() {
   if (finished_) return;
   finished_ = true;

@@ -36,6 +36,9 @@ class Writer {
                             const std::string& message_encoding,
                             std::map<std::string, std::string> metadata = {});
   void write(std::uint16_t channel_id, std::uint64_t log_time_ns, std::string_view data);
+  // Ends the open chunk (written whole, with its message indexes) and flushes the stream, so
+  // that the file ends at a whole record (a recording read while it grows).
+  void flush();
   // Closes the data section and writes summary, footer and magic. Call once, at the end.
   void finish();
   const Statistics& statistics() const { return statistics_; }

@@ -84,6 +84,12 @@ class DistanceField {
   std::optional<Cell> nearest_obstacle(const Cell& cell) const;
 
   Code code(const Cell& cell) const { return layer_.value(cell); }
+  // Calls visit(cell, code) for every cell of [min, max], row by row: one tile look-up per row
+  // and tile instead of one per cell (the correlative search's inner loop).
+  template <typename Visitor>
+  void for_each_code_in(const Cell& min_cell, const Cell& max_cell, Visitor&& visit) const {
+    layer_.for_each_in(min_cell, max_cell, std::forward<Visitor>(visit));
+  }
   double distance_of_code(Code code) const { return code * metres_per_code_; }
   double distance_m(const Cell& cell) const { return distance_of_code(code(cell)); }
 

@@ -161,7 +161,8 @@ Pose2 ScanMatcher::search(const DistanceField& field, const std::vector<Eigen::V
   if (points.empty() || (window.linear_m <= 0.0 && window.angular_rad <= 0.0)) return initial;
   const double resolution = field.resolution_m();
   const double sigma = options_.sigma_m * options_.coarse_sigma_factor;
-  std::array<float, 256> likelihood{};
+  // Single-precision values (the scores' sums depend on them), held as doubles for the adds.
+  std::array<double, 256> likelihood{};
   for (int code = 0; code < 256; ++code) {
     const double d = field.distance_of_code(static_cast<DistanceField::Code>(code));
     likelihood[static_cast<std::size_t>(code)] =
@@ -171,18 +172,30 @@ Pose2 ScanMatcher::search(const DistanceField& field, const std::vector<Eigen::V
   const double angular_step = std::min(0.05, sigma / (1.5 * rotation_scale(points)));
   const int angular_steps = static_cast<int>(std::ceil(window.angular_rad / angular_step));
   const int linear_steps = static_cast<int>(std::ceil(window.linear_m / resolution));
-  std::vector<Cell> cells(points.size());
+  const int side = 2 * linear_steps + 1;
+  // The scores of one heading's translations, row by row (dy, then dx). Each point adds its
+  // likelihood to every translation in turn, so each score sums the points in their order, as
+  // a loop over the points per translation would, but reads the field a row at a time.
+  std::vector<double> scores(static_cast<std::size_t>(side) * static_cast<std::size_t>(side));
   double best_score = -1.0;
   Pose2 best = initial;
   for (int a = -angular_steps; a <= angular_steps; ++a) {
     const double theta = initial.theta() + a * angular_step;
     const Pose2 rotated(initial.translation(), theta);
-    for (std::size_t i = 0; i < points.size(); ++i)
-      cells[i] = cell_of(rotated * points[i], resolution);
+    const Eigen::Matrix2d rotation = rotated.rotation();  // once per heading, not per point
+    std::fill(scores.begin(), scores.end(), 0.0);
+    for (const Eigen::Vector2d& point : points) {
+      const Cell cell = cell_of(rotated.translation() + rotation * point, resolution);
+      double* score = scores.data();
+      field.for_each_code_in(
+          {cell.x - linear_steps, cell.y - linear_steps},
+          {cell.x + linear_steps, cell.y + linear_steps},
+          [&](const Cell&, DistanceField::Code code) { *score++ += likelihood[code]; });
+    }
+    const double* score_at = scores.data();
     for (int dy = -linear_steps; dy <= linear_steps; ++dy) {
       for (int dx = -linear_steps; dx <= linear_steps; ++dx) {
-        double score = 0.0;
-        for (const Cell& cell : cells) score += likelihood[field.code({cell.x + dx, cell.y + dy})];
+        const double score = *score_at++;
         // Prefer the smaller correction among equals, so that flat directions stay put.
         const double penalty = 1e-6 * (std::abs(dx) + std::abs(dy) + std::abs(a));
         if (score - penalty > best_score) {

@@ -63,10 +63,13 @@ class TiledLayer {
       for (int x = min_cell.x; x <= max_cell.x;) {
         const int tile_end = std::min(max_cell.x, (x | kTileMask));
         const Tile* t = tile(x >> kTileBits, y >> kTileBits);
-        for (; x <= tile_end; ++x) {
-          const Cell cell{x, y};
-          visit(cell, t != nullptr ? (*t)[index_in_tile(cell)] : fill_);
+        if (t == nullptr) {
+          for (; x <= tile_end; ++x) visit(Cell{x, y}, fill_);
+          continue;
         }
+        // The row's cells are consecutive in the tile.
+        const Value* value = t->data() + index_in_tile({x, y});
+        for (; x <= tile_end; ++x) visit(Cell{x, y}, *value++);
       }
     }
   }

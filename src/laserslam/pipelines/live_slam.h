@@ -15,8 +15,12 @@ namespace laserslam {
 struct LiveSlamOptions {
   double snapshot_interval_s = 10.0;  // map snapshots (0: none)
   // Scans allowed to wait for the filter; beyond that the oldest waiting one is dropped, so
-  // the filter works on the newest scans instead of falling behind.
-  std::size_t queue_scans = 1;
+  // the filter works on the newest scans instead of falling behind. A filter update (after
+  // linear_update_m of motion) takes 65-120 ms of CPU with 30 particles, more on a busy
+  // machine, while a scan takes a few ms: 25 (0.5 s at 50 Hz) lets the scans that arrive
+  // during an update wait and be taken after it; only a filter that is slower than the scanner
+  // on average drops scans (bench/live_latency_runner).
+  std::size_t queue_scans = 25;
   double flush_interval_s = 0.5;  // of the recording
   std::size_t max_scans = 0;      // end after this many scans received (0: no limit)
 

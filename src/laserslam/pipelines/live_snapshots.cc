@@ -21,13 +21,16 @@ void LiveSnapshots::update(const Rbpf& filter) {
 
 LiveSlamProgress live_progress(const LiveScanFeed& feed, std::size_t processed,
                                const OccupancyGrid& grid) {
-  LiveSlamProgress now{feed.received(), processed, feed.dropped(), 0.0, 0.0};
-  // known_bounds() walks the tiles: cheap next to a filter update, and only for a TTY.
-  if (const auto bounds = grid.known_bounds()) {
-    now.map_width_m = (bounds->second.x - bounds->first.x + 1) * grid.resolution_m();
-    now.map_height_m = (bounds->second.y - bounds->first.y + 1) * grid.resolution_m();
-  }
-  return now;
+  return {feed.received(), processed, feed.dropped(), &grid};
+}
+
+std::pair<double, double> map_size_m(const LiveSlamProgress& progress) {
+  if (progress.map == nullptr) return {0.0, 0.0};
+  const OccupancyGrid& grid = *progress.map;
+  const auto bounds = grid.known_bounds();
+  if (!bounds) return {0.0, 0.0};
+  return {(bounds->second.x - bounds->first.x + 1) * grid.resolution_m(),
+          (bounds->second.y - bounds->first.y + 1) * grid.resolution_m()};
 }
 
 }  // namespace laserslam

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <utility>
 
 #include "laserslam/grid/map_export.h"
 #include "laserslam/pipelines/live_scan_feed.h"
@@ -25,14 +26,16 @@ class LiveSnapshots {
   std::size_t written_ = 0;
 };
 
-// The progress line of a live run.
+// The progress line of a live run. The map's size is measured only when a line is drawn
+// (map_size_m walks the map's tiles: too much to do for every scan).
 struct LiveSlamProgress {
   std::size_t received = 0;
   std::size_t processed = 0;
   std::size_t dropped = 0;
-  double map_width_m = 0.0;
-  double map_height_m = 0.0;
+  const OccupancyGrid* map = nullptr;
 };
+// Width and height of the known part of the map (0 x 0 without one).
+std::pair<double, double> map_size_m(const LiveSlamProgress& progress);
 LiveSlamProgress live_progress(const LiveScanFeed& feed, std::size_t processed,
                                const OccupancyGrid& grid);
 
