@@ -26,9 +26,9 @@ void LiveArguments::add_to(CLI::App& command, bool snapshots) {
                      "With --sensor: a device option, e.g. --device-set reconnect.max_attempts=3");
 }
 
-LiveDevice::LiveDevice(const LiveArguments& arguments, bool quiet, DeviceOptions defaults)
+LiveDevice::LiveDevice(const LiveArguments& arguments, bool quiet, const DeviceOptions& defaults)
     : sensor_(arguments.sensor),
-      options_(std::move(defaults)),
+      options_(defaults),
       stop_(&install_stop_signals()),
       console_(!quiet) {
   for (const auto& assignment : arguments.device_overrides) set_option(options_, assignment);

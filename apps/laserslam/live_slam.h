@@ -26,7 +26,7 @@ struct LiveArguments {
 // --duration as the end time.
 class LiveDevice {
  public:
-  LiveDevice(const LiveArguments& arguments, bool quiet, DeviceOptions defaults = {});
+  LiveDevice(const LiveArguments& arguments, bool quiet, const DeviceOptions& defaults = {});
   DeviceSource& source() { return *source_; }
   LiveConsole& console() { return console_; }
   const std::atomic<bool>& stop() const { return *stop_; }

@@ -15,7 +15,7 @@ namespace laserslam {
 // moment: a kill loses at most the last interval, never leaves a torn record. close() (or the
 // destructor) flushes and syncs. Unlike CarmenWriter there is no temporary file: a recording
 // must be visible and valid while it grows.
-class CarmenLogAppender : public LogAppender {
+class CarmenLogAppender final : public LogAppender {
  public:
   explicit CarmenLogAppender(std::filesystem::path path, double flush_interval_s = 0.5,
                              double flaser_range_max_m = 40.0);

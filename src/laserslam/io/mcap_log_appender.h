@@ -16,7 +16,7 @@ namespace laserslam {
 // followed by its message indexes. A file cut off by a kill ends after its last whole chunk,
 // which MessageReader streams (and `mcap recover` mends); close() writes the summary and footer.
 // Unlike run.mcap there is no temporary file: a recording must be visible while it grows.
-class McapLogAppender : public LogAppender {
+class McapLogAppender final : public LogAppender {
  public:
   McapLogAppender(std::filesystem::path path, double flush_interval_s,
                   const std::string& comment = {});
