@@ -69,7 +69,11 @@ struct LoopClosureOptions {
   double information_scale = 0.1;
   RobustLoss loss = RobustLoss::kDcs;
   double loss_scale = 3.0;
-  std::size_t cached_submaps = 32;  // precomputation stacks kept (least recently used dropped)
+  // Precomputation stacks kept (least recently used dropped). Only CPU and memory depend on it,
+  // never the result: 16 costs no CPU against 32 on raw ACES, CSAIL, Intel and noisy
+  // freiburg-campus and saves 130 MB of the campus run's 1.1 GB (8 saves 220 MB, 5 % more CPU
+  // on Intel).
+  std::size_t cached_submaps = 16;
 
   template <typename Visitor>
   void visit(Visitor& v) {
