@@ -30,7 +30,10 @@ if (command === 'navigate') {
 // 30 particles give fewer than 5 updates a second. Few particles keep the estimator fast, so that
 // what is measured is the serving path, not the filter's speed; 20 updates a second at most
 // (the default is 10) keeps bursts of poses from falling under 5 a second by jitter alone.
-if (command !== 'navigate') args.push('--particles', argument('particles', '4'));
+// slam without odometry runs the corridor walk in under a second with 4 particles (10 pose
+// updates: too few to measure a rate); 12 keep it running for more than ten.
+const particles = command === 'slam' ? '12' : '4';
+if (command !== 'navigate') args.push('--particles', argument('particles', particles));
 const job = spawn(cli, [...args, '--quiet', '--serve', '0', '--serve-wait', '--serve-rate', '20'], { stdio: ['ignore', 'pipe', 'pipe'] });
 let stderr = '';
 const url = await new Promise((resolveUrl, reject) => {
