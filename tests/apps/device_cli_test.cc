@@ -153,6 +153,17 @@ TEST(DeviceCli, RefusedConnectionGivesUpWithAClearMessage) {
   EXPECT_TRUE(read_scans(dir / "run.clf").empty());  // a valid, empty log
 }
 
+TEST(DeviceCli, AnOutputOfNoLogFormatIsAUsageError) {
+  testing::TemporaryDirectory dir;
+  const auto out = dir / "run.bag";
+  const auto result =
+      testing::run_cli({"record", "--sensor", "lms1xx://127.0.0.1:1", "--out", out.string()});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.error.find("--out"), std::string::npos) << result.error;
+  EXPECT_NE(result.error.find(".mcap"), std::string::npos) << result.error;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 TEST(DeviceCli, BadSensorUriIsAUsageError) {
   testing::TemporaryDirectory dir;
   const auto result =

@@ -47,6 +47,11 @@ void check_record_arguments(const RecordArguments& arguments) {
     throw ConfigError("--imu", "is the file --out writes");
   }
   if (!(arguments.imu_wait_s > 0.0)) throw ConfigError("--imu-wait", "must be positive");
+  if (!is_recording_path(arguments.out)) {
+    throw ConfigError(
+        "--out",
+        "'" + arguments.out + "': a recording is a .clf or .log (CARMEN) or a .mcap (ROS 2) file");
+  }
 }
 
 void run_record(const RecordArguments& arguments) {

@@ -26,4 +26,8 @@ class LogAppender {
 std::unique_ptr<LogAppender> open_log_appender(const std::filesystem::path& path,
                                                double flush_interval_s, const std::string& comment);
 
+// Whether open_log_appender writes a log the readers take back for this name: `.clf` or `.log`
+// (CARMEN) or `.mcap`; `run.bag` would otherwise become a CARMEN log under a bag's name.
+bool is_recording_path(const std::filesystem::path& path);
+
 }  // namespace laserslam

@@ -62,6 +62,11 @@ void McapLogAppender::close() {
   if (!file_) throw OutputError(path_.string(), "write failed");
 }
 
+bool is_recording_path(const std::filesystem::path& path) {
+  const auto extension = path.extension();
+  return extension == ".clf" || extension == ".log" || extension == ".mcap";
+}
+
 std::unique_ptr<LogAppender> open_log_appender(const std::filesystem::path& path,
                                                double flush_interval_s,
                                                const std::string& comment) {
