@@ -27,6 +27,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "laserslam/eval/eval_job.h"
@@ -121,6 +122,12 @@ std::string corrected_name(const fs::path& file) {
   return name.substr(0, name.find("-corrected"));
 }
 
+// The map picture that ships beside a corrected log (its reference's map), if any.
+fs::path reference_image(const fs::path& corrected) {
+  const fs::path image = corrected.parent_path() / (corrected_name(corrected) + "-corrected.png");
+  return fs::exists(image) ? image : fs::path();
+}
+
 std::vector<Run> plan(const Arguments& a, const fs::path& datasets) {
   std::vector<Run> runs;
   const auto has = [&](const char* group) {
@@ -129,7 +136,9 @@ std::vector<Run> plan(const Arguments& a, const fs::path& datasets) {
   std::vector<fs::path> corrected;
   for (const auto& entry : fs::recursive_directory_iterator(datasets)) {
     const std::string name = entry.path().filename().string();
-    if (name.size() > 20 && name.ends_with("-corrected.log.gz")) corrected.push_back(entry.path());
+    // A name with something before the suffix ("fhw-corrected.log.gz" is 20 characters).
+    constexpr std::string_view kSuffix = "-corrected.log.gz";
+    if (name.size() > kSuffix.size() && name.ends_with(kSuffix)) corrected.push_back(entry.path());
   }
   std::sort(corrected.begin(), corrected.end());
   const fs::path inputs = a.out / "inputs";
@@ -157,7 +166,8 @@ std::vector<Run> plan(const Arguments& a, const fs::path& datasets) {
                           1,
                           log,
                           reference,
-                          {}});
+                          {},
+                          reference_image(file)});
         }
         for (const std::size_t count : a.particle_counts) {
           if (!particles) break;
@@ -171,7 +181,8 @@ std::vector<Run> plan(const Arguments& a, const fs::path& datasets) {
                           1,
                           log,
                           reference,
-                          {}});
+                          {},
+                          reference_image(file)});
         }
       }
     }
@@ -201,7 +212,8 @@ std::vector<Run> plan(const Arguments& a, const fs::path& datasets) {
                         seed,
                         datasets / raw.log,
                         {},
-                        datasets / raw.relations});
+                        datasets / raw.relations,
+                        {}});
       }
     }
   }
@@ -251,6 +263,7 @@ int run_child(const Run& run, const Arguments& a) {
   }
   outcome.set("passed", passed);
   if (!passed) {
+    fs::create_directories(a.out / "failures" / run.id);
     laserslam::write_map(a.out / "failures" / run.id, result.state.grid,
                          {{&result.trajectory, {220, 30, 30}, 1}}, options.map_export);
   }

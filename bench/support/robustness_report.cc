@@ -129,6 +129,21 @@ void raw_table(std::ostream& md, const Arguments& a, const std::vector<Finished>
   }
 }
 
+// Every run that missed its bound: its map beside the picture that ships with the reference.
+void failure_list(std::ostream& md, const std::vector<Finished>& all) {
+  bool any = false;
+  for (const Finished& f : all) {
+    if (f.run.group == "raw" || passed(f)) continue;
+    if (!any)
+      md << "\n### Runs that miss their bound: our map, and the reference's own picture\n\n";
+    any = true;
+    md << "- " << f.run.id << ": "
+       << (f.error.empty() ? "failures/" + f.run.id + "/map.png" : f.error);
+    if (!f.run.reference_image.empty()) md << " beside " << f.run.reference_image.string();
+    md << "\n";
+  }
+}
+
 Metrics summary(const std::vector<Finished>& all) {
   Metrics metrics;
   std::size_t noisy = 0;
@@ -170,6 +185,7 @@ void write_report(const Arguments& arguments, const std::vector<Finished>& finis
   noisy_tables(md, arguments, finished);
   particle_table(md, arguments, finished);
   raw_table(md, arguments, finished);
+  failure_list(md, finished);
   AtomicFile report(arguments.out / "report.md");
   report.stream() << md.str();
   report.commit();

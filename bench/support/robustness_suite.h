@@ -42,8 +42,9 @@ struct Run {
   std::size_t particles = 30;
   std::uint64_t filter_seed = 1;
   fs::path log;
-  fs::path reference;  // TUM, noisy runs
-  fs::path relations;  // raw runs
+  fs::path reference;        // TUM, noisy runs
+  fs::path relations;        // raw runs
+  fs::path reference_image;  // the corrected log's own map picture, when it ships one
 };
 
 struct Finished {
