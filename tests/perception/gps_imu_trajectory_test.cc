@@ -118,11 +118,11 @@ TEST(GpsImuTrajectory, GapsAndEndsGiveNoPoseWithAReason) {
   const BodyPoseQuery in_gap = trajectory.body_pose_at(105.0);
   EXPECT_FALSE(in_gap.map_from_body);
   EXPECT_EQ(in_gap.problem,
-            "in a gap of the GPS fixes from t=104.000 to t=106.200 (2.200 s > max_gps_gap_s "
-            "1.000 s)");
+            "in a gap of the GPS fixes from t=104.000 s to t=106.200 s (2.200 s > "
+            "max_gps_gap_s 1.000 s)");
   EXPECT_TRUE(trajectory.body_pose_at(103.9).map_from_body);
-  EXPECT_EQ(trajectory.body_pose_at(99.0).problem, "before the first GPS fix (t=100.000)");
-  EXPECT_EQ(trajectory.body_pose_at(111.0).problem, "after the last GPS fix (t=110.000)");
+  EXPECT_EQ(trajectory.body_pose_at(99.0).problem, "before the first GPS fix (t=100.000 s)");
+  EXPECT_EQ(trajectory.body_pose_at(111.0).problem, "after the last GPS fix (t=110.000 s)");
   EXPECT_TRUE(trajectory.body_pose_at(110.04).map_from_body);  // within max_extrapolation_s
   const GpsImuTrajectory no_imu(streams.fixes, {}, options, kOrigin);
   EXPECT_EQ(no_imu.body_pose_at(101.0).problem, "no IMU orientation at all");

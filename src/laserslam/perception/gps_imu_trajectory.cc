@@ -2,19 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
+#include "laserslam/common/seconds_text.h"
 #include "laserslam/common/validate.h"
 
 namespace laserslam {
 namespace {
-
-std::string seconds(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3f", value);
-  return text;
-}
 
 GeodeticPoint choose_origin(const std::vector<GpsFix>& fixes, const GpsImuPoseOptions& options,
                             const std::optional<GeodeticPoint>& origin) {
@@ -52,21 +46,21 @@ Found<std::pair<std::size_t, std::size_t>> bracket(const std::vector<Sample>& sa
   if (before < 0) {
     if (samples.front().timestamp_s - t <= extrapolation) return {Pair{0, 0}, {}};
     return Found<Pair>::none("before the first " + what +
-                             " (t=" + seconds(samples.front().timestamp_s) + ")");
+                             " (t=" + seconds_text(samples.front().timestamp_s) + ")");
   }
   const auto b = static_cast<std::size_t>(before);
   if (b + 1 >= samples.size()) {
     if (t - samples.back().timestamp_s <= extrapolation) return {Pair{b, b}, {}};
     return Found<Pair>::none("after the last " + what +
-                             " (t=" + seconds(samples.back().timestamp_s) + ")");
+                             " (t=" + seconds_text(samples.back().timestamp_s) + ")");
   }
   if (samples[b].timestamp_s == t) return {Pair{b, b}, {}};
   const double gap = samples[b + 1].timestamp_s - samples[b].timestamp_s;
   if (gap > max_gap) {
-    return Found<Pair>::none("in a gap of the " + plural +
-                             " from t=" + seconds(samples[b].timestamp_s) +
-                             " to t=" + seconds(samples[b + 1].timestamp_s) + " (" + seconds(gap) +
-                             " s > " + gap_option + " " + seconds(max_gap) + " s)");
+    return Found<Pair>::none(
+        "in a gap of the " + plural + " from t=" + seconds_text(samples[b].timestamp_s) +
+        " to t=" + seconds_text(samples[b + 1].timestamp_s) + " (" + seconds_text(gap) + " > " +
+        gap_option + " " + seconds_text(max_gap) + ")");
   }
   return {Pair{b, b + 1}, {}};
 }

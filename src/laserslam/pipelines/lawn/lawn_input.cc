@@ -1,10 +1,10 @@
 #include "laserslam/pipelines/lawn/lawn_input.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <map>
 
 #include "laserslam/common/error.h"
+#include "laserslam/common/seconds_text.h"
 #include "laserslam/common/validate.h"
 #include "laserslam/io/carmen_reader.h"
 
@@ -31,12 +31,6 @@ void assign_tilts(LawnInput& input, std::vector<StampedTilt>& tilts) {
                          [](double t, const StampedTilt& tilt) { return t < tilt.timestamp_s; });
     if (after != tilts.begin()) lawn_scan.tilt_rad = std::prev(after)->tilt_rad;
   }
-}
-
-std::string seconds(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3f", value);
-  return text;
 }
 
 // Sorts one measurement into the lawn job's streams; `where` and `line` locate a scan for the
@@ -91,9 +85,9 @@ LawnInput read_lawn_input(const std::filesystem::path& directory, const LawnInpu
           *measurement);
       const auto previous = last_time.find(type);
       if (previous != last_time.end() && t < previous->second) {
-        throw InputError(
-            file.string(), reader.line_number(), type,
-            "time goes backwards: t=" + seconds(t) + " after t=" + seconds(previous->second));
+        throw InputError(file.string(), reader.line_number(), type,
+                         "time goes backwards: t=" + seconds_text(t) +
+                             " after t=" + seconds_text(previous->second));
       }
       last_time[type] = t;
       add_measurement(std::move(*measurement), file.string(), reader.line_number(), input, tilts);
