@@ -125,7 +125,7 @@ std::string corrected_name(const fs::path& file) {
 // The map picture that ships beside a corrected log (its reference's map), if any.
 fs::path reference_image(const fs::path& corrected) {
   const fs::path image = corrected.parent_path() / (corrected_name(corrected) + "-corrected.png");
-  return fs::exists(image) ? image : fs::path();
+  return fs::exists(image) ? image.lexically_normal() : fs::path();
 }
 
 std::vector<Run> plan(const Arguments& a, const fs::path& datasets) {
