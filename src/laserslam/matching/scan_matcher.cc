@@ -1,39 +1,46 @@
 #include "laserslam/matching/scan_matcher.h"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
 
 #include "laserslam/common/validate.h"
-#include "laserslam/geometry/angle.h"
+#include "laserslam/matching/match_information.h"
+#include "laserslam/matching/normal_likelihood_fields.h"
 
 namespace laserslam {
 namespace {
 
-// RMS distance of the points from the base: the lever arm that makes a rotation comparable
-// with a translation when judging degeneracy.
-double rotation_scale(const std::vector<Eigen::Vector2d>& points) {
-  double sum = 0.0;
-  for (const auto& p : points) sum += p.squaredNorm();
-  return std::max(0.1,
-                  std::sqrt(sum / static_cast<double>(std::max<std::size_t>(points.size(), 1))));
+// Weight of the prior in the search's score (a sum over points of likelihoods in [0, 1]): one
+// sigma off costs 5% of a perfect match.
+constexpr double kSearchPriorWeight = 0.1;
+
+const ScanMatcherOptions& validated(const ScanMatcherOptions& options) {
+  options.validate();
+  return options;
 }
 
-struct Eigen3 {
-  Eigen::Matrix3d vectors;  // columns, in coordinates where theta is scaled by the lever arm
-  Eigen::Vector3d values;
-  Eigen::Matrix3d scale;  // diag(1, 1, 1 / lever arm): normalised -> (x, y, theta)
-};
+Eigen::Vector3d vector_of(const Pose2& pose) { return {pose.x(), pose.y(), pose.theta()}; }
 
-Eigen3 normalised_eigen(const Eigen::Matrix3d& hessian, double rotation_scale_m) {
-  Eigen3 result;
-  result.scale = Eigen::Vector3d(1.0, 1.0, 1.0 / rotation_scale_m).asDiagonal();
-  const Eigen::Matrix3d normalised = result.scale.transpose() * hessian * result.scale;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(normalised);
-  result.vectors = solver.eigenvectors();
-  result.values = solver.eigenvalues();
-  return result;
+// The search's penalty: the prior's, and among equals the smaller correction, so that flat
+// directions stay put.
+double search_penalty(const LatticeOffset& offset, const SearchLattice& lattice,
+                      const Pose2& initial, const std::optional<PosePrior>& prior,
+                      std::size_t points) {
+  const double tie_break = 1e-6 * (std::abs(offset.dx) + std::abs(offset.dy) + std::abs(offset.da));
+  if (!prior) return tie_break;
+  const Eigen::Vector3d pose(initial.x() + offset.dx * lattice.linear_step_m,
+                             initial.y() + offset.dy * lattice.linear_step_m,
+                             initial.theta() + offset.da * lattice.angular_step_rad);
+  return tie_break + kSearchPriorWeight * static_cast<double>(points) * prior->cost(pose);
+}
+
+// The window, at most three prior sigmas.
+SearchWindow within_prior(const SearchWindow& window, const std::optional<PosePrior>& prior) {
+  if (!prior) return window;
+  return {std::min(window.linear_m, 3.0 * prior->sigma_m),
+          std::min(window.angular_rad, 3.0 * prior->sigma_rad)};
 }
 
 }  // namespace
@@ -45,31 +52,22 @@ void ScanMatcherOptions::validate() const {
   require_in_range(max_iterations, 1, 1000, "max_iterations");
   require_non_negative(search_linear_window_m, "search_linear_window_m");
   require_in_range(search_angular_window_rad, 0.0, 3.15, "search_angular_window_rad");
+  require_non_negative(search_linear_step_m, "search_linear_step_m");
+  require_non_negative(search_angular_step_rad, "search_angular_step_rad");
+  require(search_linear_step_m == 0.0 || search_linear_window_m / search_linear_step_m <= 500.0,
+          "search_linear_step_m", "too small for search_linear_window_m (over 1000 steps across)");
+  require(search_angular_step_rad == 0.0 ||
+              search_angular_window_rad / search_angular_step_rad <= 500.0,
+          "search_angular_step_rad",
+          "too small for search_angular_window_rad (over 1000 steps across)");
   require_in_range(degeneracy_ratio, 0.0, 1.0, "degeneracy_ratio");
   require(min_points >= 3, "min_points", "must be >= 3");
-}
-
-namespace {
-const ScanMatcherOptions& validated(const ScanMatcherOptions& options) {
-  options.validate();
-  return options;
-}
-}  // namespace
-
-ScanMatcher::KernelTable::KernelTable(double sigma_m, double outlier_weight, bool to_surfaces)
-    : surface(to_surfaces) {
-  // Beyond 6 sigma e < 2e-8: every term is flat there.
-  constexpr int kEntries = 2048;
-  step_m = 6.0 * sigma_m / (kEntries - 1);
-  inverse_step = 1.0 / step_m;
-  for (int i = 0; i < kEntries; ++i) {
-    const double d = i * step_m;
-    const double e = std::exp(-0.5 * d * d / (sigma_m * sigma_m));
-    cost.push_back(-std::log(e + outlier_weight));
-    // IRLS weight of the robust cost rho(d) = -log(e + w): rho'(d) = weight · d.
-    weight.push_back(e / (sigma_m * sigma_m * (e + outlier_weight)));
-    likelihood.push_back(e);
-  }
+  require_non_negative(prior_sigma_m, "prior_sigma_m");
+  require_non_negative(prior_sigma_rad, "prior_sigma_rad");
+  require((prior_sigma_m > 0.0) == (prior_sigma_rad > 0.0), "prior_sigma_rad",
+          "must be set together with prior_sigma_m");
+  require_non_negative(refine_reach_steps, "refine_reach_steps");
+  point_to_line.validate();
 }
 
 ScanMatcher::ScanMatcher(const ScanMatcherOptions& options)
@@ -77,89 +75,89 @@ ScanMatcher::ScanMatcher(const ScanMatcherOptions& options)
       fine_(options.sigma_m, options.outlier_weight, true),
       coarse_(options.sigma_m * options.coarse_sigma_factor, options.outlier_weight, false) {}
 
-double ScanMatcher::cost(const DistanceField& field, const std::vector<Eigen::Vector2d>& points,
-                         const Eigen::Vector3d& pose, const KernelTable& table) const {
-  const double c = std::cos(pose.z());
-  const double s = std::sin(pose.z());
-  double total = 0.0;
-  for (const auto& l : points) {
-    const Eigen::Vector2d p(c * l.x() - s * l.y() + pose.x(), s * l.x() + c * l.y() + pose.y());
-    const double d =
-        table.surface ? field.sample_surface(p).distance_m : field.sample(p).distance_m;
-    total += KernelTable::at(table.cost, d * table.inverse_step);
-  }
-  return total;
+std::optional<PosePrior> ScanMatcher::prior_at(const Pose2& initial,
+                                               const std::optional<PosePrior>& given) const {
+  if (given) return given;
+  if (options_.prior_sigma_m <= 0.0) return std::nullopt;
+  return PosePrior{initial, options_.prior_sigma_m, options_.prior_sigma_rad};
 }
 
-ScanMatcher::Linearization ScanMatcher::linearize(const DistanceField& field,
-                                                  const std::vector<Eigen::Vector2d>& points,
-                                                  const Eigen::Vector3d& pose,
-                                                  const KernelTable& table) const {
-  const double c = std::cos(pose.z());
-  const double s = std::sin(pose.z());
-  Linearization result;
-  for (const auto& l : points) {
-    const Eigen::Vector2d rotated(c * l.x() - s * l.y(), s * l.x() + c * l.y());
-    const Eigen::Vector2d p = rotated + pose.head<2>();
-    const DistanceField::Sample sample = table.surface ? field.sample_surface(p) : field.sample(p);
-    const double d = sample.distance_m;
-    const double index = d * table.inverse_step;
-    result.cost += KernelTable::at(table.cost, index);
-    result.score += KernelTable::at(table.likelihood, index);
-    const double weight = KernelTable::at(table.weight, index);
-    const Eigen::Vector3d jacobian(
-        sample.gradient.x(), sample.gradient.y(),
-        sample.gradient.x() * -rotated.y() + sample.gradient.y() * rotated.x());
-    result.hessian.noalias() += weight * jacobian * jacobian.transpose();
-    result.gradient.noalias() += weight * d * jacobian;
+SearchLattice ScanMatcher::lattice(const SearchWindow& window, double cell_m,
+                                   double lever_m) const {
+  SearchLattice l;
+  l.linear_step_m = options_.search_linear_step_m > 0.0 ? options_.search_linear_step_m : cell_m;
+  // A typical point moves by about one search kernel width per angular step.
+  const double sigma = options_.sigma_m * options_.coarse_sigma_factor;
+  l.angular_step_rad = options_.search_angular_step_rad > 0.0
+                           ? options_.search_angular_step_rad
+                           : std::min(0.05, sigma / (1.5 * lever_m));
+  l.linear_steps = static_cast<int>(std::ceil(window.linear_m / l.linear_step_m));
+  l.angular_steps = static_cast<int>(std::ceil(window.angular_rad / l.angular_step_rad));
+  return l;
+}
+
+PoseRefinementOptions ScanMatcher::refinement(const std::optional<PosePrior>& prior,
+                                          const Eigen::Vector3d& start,
+                                          const SearchLattice& lattice, double tolerance_m) const {
+  PoseRefinementOptions r;
+  r.max_iterations = options_.max_iterations;
+  r.degeneracy_ratio = options_.degeneracy_ratio;
+  r.tolerance_m = tolerance_m;
+  r.prior = prior;
+  if (options_.refine_reach_steps > 0.0) {
+    r.trust_region = TrustRegion{start, options_.refine_reach_steps * lattice.linear_step_m,
+                                 options_.refine_reach_steps * lattice.angular_step_rad};
   }
-  result.score /= static_cast<double>(std::max<std::size_t>(points.size(), 1));
+  return r;
+}
+
+ScanMatch ScanMatcher::assess(const LinearizeAt& linearize, const Eigen::Vector3d& start,
+                              const RefinedPose& refined, double lever_m,
+                              const std::optional<PosePrior>& prior) const {
+  Eigen::Vector3d pose = refined.pose;
+  PoseLinearization lin = linearize(pose);
+  const auto with_prior = [&](const PoseLinearization& l) {
+    PoseLinearization total = l;
+    if (prior) prior->add_to(total, pose);
+    return total.hessian;
+  };
+  if (const auto back = without_degenerate_motion(start, pose, with_prior(lin), lever_m,
+                                                  options_.degeneracy_ratio)) {
+    pose = *back;
+    lin = linearize(pose);
+  }
+  const MatchInformation information =
+      match_information(lin.hessian, lever_m, options_.degeneracy_ratio);
+  ScanMatch result;
+  result.valid = true;
+  result.pose = Pose2(pose.x(), pose.y(), pose.z());
+  result.information = information.information;
+  result.covariance = information.covariance;
+  result.constrained_information = information.constrained_information;
+  result.degenerate_directions = information.degenerate_directions;
+  result.log_likelihood = -lin.cost;
+  result.score = lin.score;
+  result.matched = lin.matched;
+  result.rms_m = std::sqrt(lin.squared_error_m2 /
+                           static_cast<double>(std::max<std::size_t>(lin.matched, 1)));
+  result.iterations = refined.iterations;
   return result;
-}
-
-int ScanMatcher::refine(const DistanceField& field, const std::vector<Eigen::Vector2d>& points,
-                        Eigen::Vector3d& pose, const KernelTable& table, double rotation_scale_m,
-                        double tolerance_m) const {
-  int iterations = 0;
-  for (; iterations < options_.max_iterations; ++iterations) {
-    const Linearization lin = linearize(field, points, pose, table);
-    const Eigen3 eigen = normalised_eigen(lin.hessian, rotation_scale_m);
-    const double largest = eigen.values.maxCoeff();
-    if (!(largest > 0.0)) break;
-    // Newton step in the normalised coordinates, along well-constrained eigenvectors only.
-    const Eigen::Vector3d gradient = eigen.scale.transpose() * lin.gradient;
-    Eigen::Vector3d step_normalised = Eigen::Vector3d::Zero();
-    for (int k = 0; k < 3; ++k) {
-      if (eigen.values[k] < options_.degeneracy_ratio * largest || eigen.values[k] <= 0.0) continue;
-      const Eigen::Vector3d v = eigen.vectors.col(k);
-      step_normalised -= v * (v.dot(gradient) / eigen.values[k]);
-    }
-    Eigen::Vector3d step = eigen.scale * step_normalised;
-    // Backtracking: accept the first of step, step/2, ... that lowers the cost.
-    bool accepted = false;
-    for (int halving = 0; halving < 5 && !accepted; ++halving) {
-      const Eigen::Vector3d candidate = pose + step;
-      if (cost(field, points, candidate, table) < lin.cost) {
-        pose = candidate;
-        accepted = true;
-      } else {
-        step *= 0.5;
-      }
-    }
-    if (!accepted) break;
-    // Converged when no point moves by more than the tolerance.
-    if (step.head<2>().norm() + std::abs(step.z()) * rotation_scale_m < tolerance_m) {
-      ++iterations;
-      break;
-    }
-  }
-  return iterations;
 }
 
 Pose2 ScanMatcher::search(const DistanceField& field, const std::vector<Eigen::Vector2d>& points,
                           const Pose2& initial, const SearchWindow& window) const {
-  if (points.empty() || (window.linear_m <= 0.0 && window.angular_rad <= 0.0)) return initial;
-  const double resolution = field.resolution_m();
+  const std::optional<PosePrior> prior = prior_at(initial, std::nullopt);
+  return search_field(field, points, initial,
+                      lattice(within_prior(window, prior), field.resolution_m(),
+                              rotation_scale(points)),
+                      prior);
+}
+
+Pose2 ScanMatcher::search_field(const DistanceField& field,
+                                const std::vector<Eigen::Vector2d>& points, const Pose2& initial,
+                                const SearchLattice& lattice,
+                                const std::optional<PosePrior>& prior) const {
+  if (points.empty() || (lattice.linear_steps == 0 && lattice.angular_steps == 0)) return initial;
   const double sigma = options_.sigma_m * options_.coarse_sigma_factor;
   // Single-precision values (the scores' sums depend on them), held as doubles for the adds.
   std::array<double, 256> likelihood{};
@@ -168,44 +166,76 @@ Pose2 ScanMatcher::search(const DistanceField& field, const std::vector<Eigen::V
     likelihood[static_cast<std::size_t>(code)] =
         static_cast<float>(std::exp(-d * d / (2.0 * sigma * sigma)));
   }
-  // A typical point moves by about one coarse kernel width per angular step.
-  const double angular_step = std::min(0.05, sigma / (1.5 * rotation_scale(points)));
-  const int angular_steps = static_cast<int>(std::ceil(window.angular_rad / angular_step));
-  const int linear_steps = static_cast<int>(std::ceil(window.linear_m / resolution));
-  const int side = 2 * linear_steps + 1;
-  // The scores of one heading's translations, row by row (dy, then dx). Each point adds its
-  // likelihood to every translation in turn, so each score sums the points in their order, as
-  // a loop over the points per translation would, but reads the field a row at a time.
-  std::vector<double> scores(static_cast<std::size_t>(side) * static_cast<std::size_t>(side));
-  double best_score = -1.0;
-  Pose2 best = initial;
-  for (int a = -angular_steps; a <= angular_steps; ++a) {
-    const double theta = initial.theta() + a * angular_step;
+  const double resolution = field.resolution_m();
+  const int steps = lattice.linear_steps;
+  // Each point adds its likelihood to every translation in turn, so each score sums the points
+  // in their order, as a loop over the points per translation would, but reads the field a row
+  // at a time. Lattice steps other than the field's cell read the cell of each pose instead.
+  const bool on_cells = lattice.linear_step_m == resolution;
+  const auto score_heading = [&](double theta, std::vector<double>& scores) {
     const Pose2 rotated(initial.translation(), theta);
     const Eigen::Matrix2d rotation = rotated.rotation();  // once per heading, not per point
-    std::fill(scores.begin(), scores.end(), 0.0);
     for (const Eigen::Vector2d& point : points) {
-      const Cell cell = cell_of(rotated.translation() + rotation * point, resolution);
+      const Eigen::Vector2d p = rotated.translation() + rotation * point;
       double* score = scores.data();
-      field.for_each_code_in(
-          {cell.x - linear_steps, cell.y - linear_steps},
-          {cell.x + linear_steps, cell.y + linear_steps},
-          [&](const Cell&, DistanceField::Code code) { *score++ += likelihood[code]; });
-    }
-    const double* score_at = scores.data();
-    for (int dy = -linear_steps; dy <= linear_steps; ++dy) {
-      for (int dx = -linear_steps; dx <= linear_steps; ++dx) {
-        const double score = *score_at++;
-        // Prefer the smaller correction among equals, so that flat directions stay put.
-        const double penalty = 1e-6 * (std::abs(dx) + std::abs(dy) + std::abs(a));
-        if (score - penalty > best_score) {
-          best_score = score - penalty;
-          best = Pose2(initial.x() + dx * resolution, initial.y() + dy * resolution, theta);
-        }
+      if (!on_cells) {
+        for (int dy = -steps; dy <= steps; ++dy)
+          for (int dx = -steps; dx <= steps; ++dx)
+            *score++ += likelihood[field.code(cell_of(
+                p + lattice.linear_step_m * Eigen::Vector2d(dx, dy), resolution))];
+        continue;
       }
+      const Cell cell = cell_of(p, resolution);
+      field.for_each_code_in({cell.x - steps, cell.y - steps}, {cell.x + steps, cell.y + steps},
+                             [&](const Cell&, DistanceField::Code code) {
+                               *score++ += likelihood[code];
+                             });
+    }
+  };
+  return exhaustive_search(initial, lattice, score_heading, [&](const LatticeOffset& offset) {
+    return search_penalty(offset, lattice, initial, prior, points.size());
+  });
+}
+
+Pose2 ScanMatcher::search_points(const OrientedPoints& map, const OrientedPoints& scan,
+                                 const Pose2& initial, const SearchLattice& lattice,
+                                 const std::optional<PosePrior>& prior) const {
+  const NormalLikelihoodFields fields(map, options_.sigma_m * options_.coarse_sigma_factor);
+  std::vector<std::size_t> scored;
+  const std::size_t stride =
+      options_.search_max_points > 0
+          ? std::max<std::size_t>(1, scan.points.size() / options_.search_max_points)
+          : 1;
+  for (std::size_t i = 0; i < scan.points.size(); i += stride) {
+    if (options_.point_to_line.match_blobs || !OrientedPoints::is_blob(scan.normals[i])) {
+      scored.push_back(i);
     }
   }
-  return best;
+  if (scored.empty()) return initial;
+  const int steps = lattice.linear_steps;
+  std::vector<Eigen::Vector2d> placed(scored.size());
+  std::vector<std::size_t> field_of(scored.size());
+  const auto score_heading = [&](double theta, std::vector<double>& scores) {
+    const Eigen::Rotation2Dd rotation(theta);
+    for (std::size_t k = 0; k < scored.size(); ++k) {
+      placed[k] = rotation * scan.points[scored[k]] + initial.translation();
+      field_of[k] = fields.field_of(rotation * scan.normals[scored[k]]);
+    }
+    double* score = scores.data();
+    for (int dy = -steps; dy <= steps; ++dy) {
+      for (int dx = -steps; dx <= steps; ++dx) {
+        const Eigen::Vector2d shift = lattice.linear_step_m * Eigen::Vector2d(dx, dy);
+        double sum = 0.0;
+        for (std::size_t k = 0; k < placed.size(); ++k) {
+          sum += fields.at(field_of[k], placed[k] + shift);
+        }
+        *score++ = sum;
+      }
+    }
+  };
+  return exhaustive_search(initial, lattice, score_heading, [&](const LatticeOffset& offset) {
+    return search_penalty(offset, lattice, initial, prior, scored.size());
+  });
 }
 
 ScanMatch ScanMatcher::match(const DistanceField& field, const std::vector<Eigen::Vector2d>& points,
@@ -215,63 +245,74 @@ ScanMatch ScanMatcher::match(const DistanceField& field, const std::vector<Eigen
 
 ScanMatch ScanMatcher::match(const DistanceField& field, const std::vector<Eigen::Vector2d>& points,
                              const Pose2& initial, const SearchWindow& window) const {
-  ScanMatch result;
-  result.pose = initial;
-  result.points = points.size();
-  if (points.size() < options_.min_points) return result;
+  ScanMatch invalid;
+  invalid.pose = initial;
+  invalid.points = points.size();
+  if (points.size() < options_.min_points) return invalid;
   const double lever = rotation_scale(points);
-  const Pose2 start = search(field, points, initial, window);
-  Eigen::Vector3d pose(start.x(), start.y(), start.theta());
+  const std::optional<PosePrior> prior = prior_at(initial, std::nullopt);
+  const SearchLattice l = lattice(within_prior(window, prior), field.resolution_m(), lever);
+  const Eigen::Vector3d start = vector_of(search_field(field, points, initial, l, prior));
+  RefinedPose refined{start, 0};
   if (options_.coarse_sigma_factor > 1.0) {
-    result.iterations += refine(field, points, pose, coarse_, lever, 0.1 * options_.sigma_m);
+    refined = refine_pose(
+        [&](const Eigen::Vector3d& x) { return linearize_end_points(field, points, x, coarse_); },
+        [&](const Eigen::Vector3d& x) { return end_point_cost(field, points, x, coarse_); }, start,
+        lever, refinement(prior, start, l, 0.1 * options_.sigma_m));
   }
-  result.iterations += refine(field, points, pose, fine_, lever, 0.01 * options_.sigma_m);
-  Linearization lin = linearize(field, points, pose, fine_);
-  Eigen3 eigen = normalised_eigen(lin.hessian, lever);
-  double largest = std::max(eigen.values.maxCoeff(), 1e-300);
-  // Early iterations, with the heading still off, can drift along a direction that turns out
-  // degenerate at the solution: take back any motion along such directions.
-  const Eigen::Vector3d start_vector(start.x(), start.y(), start.theta());
-  Eigen::Vector3d moved = eigen.scale.inverse() * (pose - start_vector);
-  bool projected = false;
-  for (int k = 0; k < 3; ++k) {
-    if (eigen.values[k] >= options_.degeneracy_ratio * largest) continue;
-    const Eigen::Vector3d v = eigen.vectors.col(k);
-    moved -= v * v.dot(moved);
-    projected = true;
+  const LinearizeAt fine = [&](const Eigen::Vector3d& x) {
+    return linearize_end_points(field, points, x, fine_);
+  };
+  const RefinedPose fine_refined = refine_pose(
+      fine, [&](const Eigen::Vector3d& x) { return end_point_cost(field, points, x, fine_); },
+      refined.pose, lever, refinement(prior, start, l, 0.01 * options_.sigma_m));
+  ScanMatch result = assess(
+      fine, start, {fine_refined.pose, refined.iterations + fine_refined.iterations}, lever, prior);
+  result.points = points.size();
+  return result;
+}
+
+ScanMatch ScanMatcher::match(const SensedPoints& map, const SensedPoints& scan,
+                             const std::optional<PosePrior>& given_prior) const {
+  const Pose2 initial = given_prior ? given_prior->mean : Pose2();
+  ScanMatch invalid;
+  invalid.pose = initial;
+  invalid.points = scan.points.size();
+  if (map.points.empty() || scan.points.empty()) return invalid;
+  const PointToLineOptions& o = options_.point_to_line;
+  const PointMap target(orient_points(map, o.normal_radius_m, o.max_normal_radius_m,
+                                      o.blob_radius_m),
+                        o.gate_m);
+  const OrientedPoints points =
+      orient_points(scan, o.normal_radius_m, o.max_normal_radius_m, o.blob_radius_m);
+  const double lever = rotation_scale(points.points);
+  const std::optional<PosePrior> prior = prior_at(initial, given_prior);
+  const SearchLattice l = lattice(within_prior(window(), prior),
+                                  options_.sigma_m * options_.coarse_sigma_factor, lever);
+  const Eigen::Vector3d start = vector_of(search_points(target.points, points, initial, l, prior));
+  const LinearizeAt linearize = [&](const Eigen::Vector3d& x) {
+    return linearize_point_to_line(target, points, x, options_.sigma_m, o);
+  };
+  // ICP associates anew at every pose: its costs at two poses do not compare, no line search.
+  PoseRefinementOptions r = refinement(prior, start, l, 0.01 * options_.sigma_m);
+  r.line_search = false;
+  ScanMatch result = assess(linearize, start, refine_pose(linearize, {}, start, lever, r), lever,
+                            prior);
+  result.points = points.points.size();
+  result.valid = result.matched >= options_.min_points &&
+                 static_cast<double>(result.matched) >=
+                     o.min_matched_fraction * static_cast<double>(points.points.size());
+  if (!result.valid) {
+    invalid.matched = result.matched;
+    return invalid;
   }
-  if (projected) {
-    pose = start_vector + eigen.scale * moved;
-    lin = linearize(field, points, pose, fine_);
-    eigen = normalised_eigen(lin.hessian, lever);
-    largest = std::max(eigen.values.maxCoeff(), 1e-300);
-  }
-  result.valid = true;
-  result.pose = Pose2(pose.x(), pose.y(), pose.z());
-  result.information = lin.hessian;
-  result.log_likelihood = -lin.cost;
-  result.score = lin.score;
-  Eigen::Vector3d inverse_values;
-  Eigen::Vector3d constrained_values;
-  for (int k = 0; k < 3; ++k) {
-    const bool degenerate = eigen.values[k] < options_.degeneracy_ratio * largest;
-    if (degenerate) ++result.degenerate_directions;
-    inverse_values[k] = 1.0 / std::max(eigen.values[k], 1e-12 * largest);
-    constrained_values[k] = degenerate ? 0.0 : eigen.values[k];
-  }
-  const Eigen::Matrix3d unscale = eigen.scale.inverse();
-  result.constrained_information = unscale.transpose() * eigen.vectors *
-                                   constrained_values.asDiagonal() * eigen.vectors.transpose() *
-                                   unscale;
-  result.covariance = eigen.scale * eigen.vectors * inverse_values.asDiagonal() *
-                      eigen.vectors.transpose() * eigen.scale.transpose();
   return result;
 }
 
 double ScanMatcher::log_likelihood(const DistanceField& field,
                                    const std::vector<Eigen::Vector2d>& points,
                                    const Pose2& pose) const {
-  return -cost(field, points, {pose.x(), pose.y(), pose.theta()}, fine_);
+  return -end_point_cost(field, points, vector_of(pose), fine_);
 }
 
 }  // namespace laserslam

@@ -427,7 +427,7 @@ std::string experiment_header(const LawnExperimentOptions& options,
          << "below) and IMU. " << options.seeds << " seeds per setting. Station poses: the mean "
          << "of the GPS fixes and IMU orientations while the mower stands still at a scan point; "
          << "\"refined\": each station's level scan matched against the other stations' "
-         << "(SimpleScanMatcher, prior from the scatter of the station's fixes). Sizes are "
+         << "(ScanMatcher on point sets, prior from the scatter of the station's fixes). Sizes are "
          << "fitted rectangles (least-squares sides on the face points). The thesis measured the "
          << "table as 1043 × 350 mm (-7 / 0) and the flower bed as 2265 × 1014 mm (-15 / -16).\n\n";
   return report.str();

@@ -163,7 +163,7 @@ void refine_station_poses(Context& context, std::vector<LawnStation>& stations) 
     }
   }
   const StationRefinement refinement =
-      refine_stations(points, SimpleScanMatcher(o.matcher), o.refinement);
+      refine_stations(points, ScanMatcher(o.matcher), o.refinement);
   for (std::size_t s = 0; s < stations.size(); ++s) {
     const Eigen::Isometry3d correction =
         planar_correction(refinement.corrections[s], points[s].center);
@@ -317,8 +317,8 @@ LawnJobOptions::LawnJobOptions() {
   // its neighbour also saw is a good match with few points. 10 points and 5 % of the scan
   // (instead of 30 and 20 %) let those pairs in; at 50 cm GPS they took the table's worst
   // error over 30 seeds from 54 to 22 mm (docs/lawn.md).
-  matcher.min_matched_points = 10;
-  matcher.min_matched_fraction = 0.05;
+  matcher.min_points = 10;
+  matcher.point_to_line.min_matched_fraction = 0.05;
 }
 
 void StationOptions::validate() const {

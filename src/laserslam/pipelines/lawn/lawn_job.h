@@ -9,7 +9,6 @@
 #include "laserslam/geometry/trajectory.h"
 #include "laserslam/grid/map_export.h"
 #include "laserslam/io/metrics.h"
-#include "laserslam/matching/simple_scan_matcher.h"
 #include "laserslam/perception/gps_imu_trajectory.h"
 #include "laserslam/perception/laser_rig.h"
 #include "laserslam/perception/lawn_objects.h"
@@ -67,7 +66,7 @@ struct LawnJobOptions {
   bool refine_with_tilted_scans = false;
   double refine_vertical_cell_m = 0.05;
   double refine_vertical_extent_m = 0.05;
-  SimpleScanMatcherOptions matcher;
+  ScanMatcherOptions matcher = station_matcher_options();
   ScanProjectionOptions projection;
   LayeredGridOptions layers;
   ObjectExtractionOptions objects;

@@ -66,7 +66,7 @@ CorrectedStations at_corrections(const std::vector<StationPoints>& stations,
 // Every pair of stations within max_pair_distance_m matched (scan j against scan i, both about
 // c_j); r = [t_j - t_i - θ_i perp(c_j - c_i) - t_c; θ_j - θ_i - θ_c] for an accepted one.
 PairMatches match_pairs(const std::vector<StationPoints>& stations, const CorrectedStations& at,
-                        const SimpleScanMatcher& matcher, const StationRefinementOptions& options) {
+                        const ScanMatcher& matcher, const StationRefinementOptions& options) {
   const std::size_t n = stations.size();
   PairMatches out{{}, std::vector<std::size_t>(n, 0), 0};
   for (std::size_t i = 0; i < n; ++i) {
@@ -77,10 +77,10 @@ PairMatches match_pairs(const std::vector<StationPoints>& stations, const Correc
       ++out.tried;
       const double sigma_m = std::hypot(stations[i].sigma_m, stations[j].sigma_m);
       const double sigma_rad = std::hypot(stations[i].sigma_rad, stations[j].sigma_rad);
-      const PointScanMatch match =
+      const ScanMatch match =
           matcher.match(shifted(at.points[i], at.centers[j]), shifted(at.points[j], at.centers[j]),
-                        MatchPrior{Pose2(), sigma_m, sigma_rad});
-      if (!match.accepted) continue;
+                        PosePrior{Pose2(), sigma_m, sigma_rad});
+      if (!match.valid) continue;
       ++out.matched[i];
       ++out.matched[j];
       // A = [-I, -perp(c_j - c_i), I, 0; 0, -1, 0, 1] over (Δ_i, Δ_j).
@@ -88,7 +88,7 @@ PairMatches match_pairs(const std::vector<StationPoints>& stations, const Correc
       a.block<3, 3>(0, 0) = -Eigen::Matrix3d::Identity();
       a.block<2, 1>(0, 2) = -perp(between);
       a.block<3, 3>(0, 3) = Eigen::Matrix3d::Identity();
-      const Eigen::Vector3d c(match.correction.x(), match.correction.y(), match.correction.theta());
+      const Eigen::Vector3d c(match.pose.x(), match.pose.y(), match.pose.theta());
       out.pairs.push_back({i, j, a, c, options.information_scale * match.information});
     }
   }
@@ -157,6 +157,25 @@ Eigen::VectorXd solve_increments(const NormalEquations& priors,
 
 }  // namespace
 
+ScanMatcherOptions station_matcher_options() {
+  ScanMatcherOptions o;
+  o.sigma_m = 0.01;              // range noise of a point-to-line residual
+  o.coarse_sigma_factor = 5.0;   // the search's likelihood fields: 5 cm
+  o.max_iterations = 20;
+  o.search_linear_window_m = 1.0;
+  o.search_angular_window_rad = 0.04;
+  o.search_linear_step_m = 0.04;
+  o.search_angular_step_rad = 0.01;
+  o.search_max_points = 150;
+  // The GPS prior constrains every direction; the scene's open ones move towards its mean.
+  o.degeneracy_ratio = 0.0;
+  o.min_points = 30;
+  o.prior_sigma_m = 0.5;
+  o.prior_sigma_rad = 0.02;
+  o.refine_reach_steps = 1.5;
+  return o;
+}
+
 void StationRefinementOptions::validate() const {
   require_in_range(iterations, 1, 50, "iterations");
   require_positive(max_pair_distance_m, "max_pair_distance_m");
@@ -165,7 +184,7 @@ void StationRefinementOptions::validate() const {
 }
 
 StationRefinement refine_stations(const std::vector<StationPoints>& stations,
-                                  const SimpleScanMatcher& matcher,
+                                  const ScanMatcher& matcher,
                                   const StationRefinementOptions& options) {
   options.validate();
   StationRefinement result;

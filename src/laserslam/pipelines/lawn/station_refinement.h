@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "laserslam/geometry/pose2.h"
-#include "laserslam/matching/simple_scan_matcher.h"
+#include "laserslam/matching/scan_matcher.h"
 
 namespace laserslam {
 
@@ -17,6 +17,13 @@ struct StationPoints {
   double sigma_m = 0.1;
   double sigma_rad = 0.01;
 };
+
+// The matcher options for pairs of stations (ScanMatcher's point-map match): the level scans of
+// a garden hold few points on few surfaces, seen from both sides, so points meet points of the
+// same facing only (point-to-line, blobs point to point), around a prior from GPS, over a window
+// of a metre and ±0.04 rad in 4 cm / 0.01 rad steps scored on about 150 points, and ICP may move
+// at most 1.5 steps from the search's optimum (it slides along a hedge otherwise: docs/lawn.md).
+ScanMatcherOptions station_matcher_options();
 
 struct StationRefinementOptions {
   int iterations = 3;                 // match all pairs, solve, repeat
@@ -47,14 +54,14 @@ struct StationRefinement {
 };
 
 // Refines GPS station poses with the level scans: every pair of nearby stations is matched
-// (SimpleScanMatcher, scan j against scan i), each accepted match a relative-pose constraint
+// (ScanMatcher on point sets, scan j against scan i), each accepted match a relative-pose constraint
 // weighted by its information; with a Gaussian prior per station from GPS, the corrections are
 // the least-squares solution of this small pose graph (linearised for small corrections; a few
 // iterations re-match at the corrected poses). Unlike matching each station against a merged
 // map, every station is placed by all its overlaps at once, and a station the scene does not
 // constrain keeps its GPS pose.
 StationRefinement refine_stations(const std::vector<StationPoints>& stations,
-                                  const SimpleScanMatcher& matcher,
+                                  const ScanMatcher& matcher,
                                   const StationRefinementOptions& options);
 
 }  // namespace laserslam

@@ -1,10 +1,13 @@
-#include "laserslam/matching/simple_scan_matcher.h"
+// The lawn's station matcher: ScanMatcher on point sets with station_matcher_options() (oriented
+// normals, point-to-line ICP, a prior), recovering known offsets of a garden's walls and posts.
+#include "laserslam/matching/scan_matcher.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "laserslam/common/random.h"
+#include "laserslam/pipelines/lawn/station_refinement.h"
 
 namespace laserslam {
 namespace {
@@ -38,38 +41,38 @@ SensedPoints moved(const SensedPoints& set, const Pose2& pose) {
 
 const Eigen::Vector2d kOrigin(0.0, 0.0);
 
-TEST(SimpleScanMatcher, IdentityWhenAlreadyAligned) {
-  const SimpleScanMatcher matcher;
-  const PointScanMatch match = matcher.match(seen_from(garden_points(1, 0.01), kOrigin),
+TEST(StationMatcher, IdentityWhenAlreadyAligned) {
+  const ScanMatcher matcher(station_matcher_options());
+  const ScanMatch match = matcher.match(seen_from(garden_points(1, 0.01), kOrigin),
                                              seen_from(garden_points(2, 0.01), kOrigin));
-  ASSERT_TRUE(match.accepted);
-  EXPECT_LT(match.correction.translation().norm(), 0.003) << match.correction;
-  EXPECT_LT(std::abs(match.correction.theta()), 0.001);
+  ASSERT_TRUE(match.valid);
+  EXPECT_LT(match.pose.translation().norm(), 0.003) << match.pose;
+  EXPECT_LT(std::abs(match.pose.theta()), 0.001);
 }
 
-TEST(SimpleScanMatcher, RecoversAKnownOffset) {
-  const SimpleScanMatcher matcher;
+TEST(StationMatcher, RecoversAKnownOffset) {
+  const ScanMatcher matcher(station_matcher_options());
   for (const Pose2& offset :
        {Pose2(0.3, -0.4, 0.02), Pose2(-0.7, 0.5, -0.03), Pose2(0.05, 0.02, 0.0)}) {
     // The scan is the map seen from a pose off by `offset`: correcting it undoes the offset.
     const auto scan = moved(seen_from(garden_points(3, 0.01, -1.0), kOrigin), offset.inverse());
-    const PointScanMatch match = matcher.match(seen_from(garden_points(4, 0.01), kOrigin), scan);
-    ASSERT_TRUE(match.accepted) << offset;
-    EXPECT_LT((match.correction.translation() - offset.translation()).norm(), 0.005)
-        << offset << " got " << match.correction;
-    EXPECT_LT(std::abs(match.correction.theta() - offset.theta()), 0.001) << offset;
+    const ScanMatch match = matcher.match(seen_from(garden_points(4, 0.01), kOrigin), scan);
+    ASSERT_TRUE(match.valid) << offset;
+    EXPECT_LT((match.pose.translation() - offset.translation()).norm(), 0.005)
+        << offset << " got " << match.pose;
+    EXPECT_LT(std::abs(match.pose.theta() - offset.theta()), 0.001) << offset;
   }
 }
 
-TEST(SimpleScanMatcher, RefusesAScanWithNothingInCommon) {
-  const SimpleScanMatcher matcher;
+TEST(StationMatcher, RefusesAScanWithNothingInCommon) {
+  const ScanMatcher matcher(station_matcher_options());
   std::vector<Eigen::Vector2d> far;
   for (double x = 0; x < 2; x += 0.02) far.emplace_back(x + 20.0, 20.0);
   EXPECT_FALSE(
-      matcher.match(seen_from(garden_points(5, 0.01), kOrigin), seen_from(far, {20, 18})).accepted);
+      matcher.match(seen_from(garden_points(5, 0.01), kOrigin), seen_from(far, {20, 18})).valid);
 }
 
-TEST(SimpleScanMatcher, NeverTakesTheFarFaceOfAThinObjectForTheNearOne) {
+TEST(StationMatcher, NeverTakesTheFarFaceOfAThinObjectForTheNearOne) {
   // The map saw a 35 cm deep table from the south; the scan sees it from the north, 35 cm
   // further on, plus a hedge that fixes only x. Without oriented normals the best overlap would
   // pull the scan 35 cm south onto the wrong face.
@@ -92,8 +95,8 @@ TEST(SimpleScanMatcher, NeverTakesTheFarFaceOfAThinObjectForTheNearOne) {
     scan.points.push_back(p);
     scan.sensors.emplace_back(0.0, 2.0);
   }
-  const PointScanMatch match = SimpleScanMatcher().match(map, scan);
-  EXPECT_LT(std::abs(match.correction.y()), 0.02) << match.correction;
+  const ScanMatch match = ScanMatcher(station_matcher_options()).match(map, scan);
+  EXPECT_LT(std::abs(match.pose.y()), 0.02) << match.pose;
 }
 
 }  // namespace
