@@ -13,7 +13,8 @@ const SearchLattice kLattice{0.05, 3, 0.01, 2};
 
 // Scores peaking at the lattice offset (2, -1, 1).
 void peaked(double theta, std::vector<double>& scores, const Pose2& initial) {
-  const int a = static_cast<int>(std::lround((theta - initial.theta()) / kLattice.angular_step_rad));
+  const int a =
+      static_cast<int>(std::lround((theta - initial.theta()) / kLattice.angular_step_rad));
   std::size_t k = 0;
   for (int dy = -3; dy <= 3; ++dy)
     for (int dx = -3; dx <= 3; ++dx)
@@ -36,10 +37,9 @@ TEST(CorrelativeSearch, APenaltyKeepsEqualScoresAtTheInitialPose) {
   const auto flat = [](double, std::vector<double>& scores) {
     std::fill(scores.begin(), scores.end(), 1.0);
   };
-  const Pose2 best =
-      exhaustive_search(initial, kLattice, flat, [](const LatticeOffset& o) {
-        return 1e-6 * (std::abs(o.dx) + std::abs(o.dy) + std::abs(o.da));
-      });
+  const Pose2 best = exhaustive_search(initial, kLattice, flat, [](const LatticeOffset& o) {
+    return 1e-6 * (std::abs(o.dx) + std::abs(o.dy) + std::abs(o.da));
+  });
   EXPECT_EQ(best.x(), initial.x());
   EXPECT_EQ(best.y(), initial.y());
   EXPECT_EQ(best.theta(), initial.theta());

@@ -82,8 +82,8 @@ TEST(MatchInformation, ACorridorHasOneDegenerateDirectionAndHugeVarianceAlongIt)
 
 TEST(MatchInformation, MotionAlongADegenerateDirectionIsTakenBack) {
   const Eigen::Matrix3d corridor = Eigen::Vector3d(1e4, 1e-3, 1e4).asDiagonal();
-  const auto back = without_degenerate_motion(Eigen::Vector3d::Zero(), {0.02, 0.4, 0.01},
-                                              corridor, 1.0, 0.01);
+  const auto back =
+      without_degenerate_motion(Eigen::Vector3d::Zero(), {0.02, 0.4, 0.01}, corridor, 1.0, 0.01);
   ASSERT_TRUE(back.has_value());
   EXPECT_LT((*back - Eigen::Vector3d(0.02, 0.0, 0.01)).norm(), 1e-12);
   EXPECT_FALSE(without_degenerate_motion(Eigen::Vector3d::Zero(), {0.02, 0.4, 0.01},

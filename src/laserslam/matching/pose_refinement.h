@@ -16,8 +16,8 @@ struct PoseLinearization {
   double cost = 0.0;
   Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
   Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
-  double score = 0.0;           // how well the points fit, in [0, 1]
-  std::size_t matched = 0;      // points that contributed a residual
+  double score = 0.0;             // how well the points fit, in [0, 1]
+  std::size_t matched = 0;        // points that contributed a residual
   double squared_error_m2 = 0.0;  // sum of their squared residuals (metres)
 };
 

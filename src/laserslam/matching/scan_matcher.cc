@@ -97,8 +97,9 @@ SearchLattice ScanMatcher::lattice(const SearchWindow& window, double cell_m,
 }
 
 PoseRefinementOptions ScanMatcher::refinement(const std::optional<PosePrior>& prior,
-                                          const Eigen::Vector3d& start,
-                                          const SearchLattice& lattice, double tolerance_m) const {
+                                              const Eigen::Vector3d& start,
+                                              const SearchLattice& lattice,
+                                              double tolerance_m) const {
   PoseRefinementOptions r;
   r.max_iterations = options_.max_iterations;
   r.degeneracy_ratio = options_.degeneracy_ratio;
@@ -138,8 +139,8 @@ ScanMatch ScanMatcher::assess(const LinearizeAt& linearize, const Eigen::Vector3
   result.log_likelihood = -lin.cost;
   result.score = lin.score;
   result.matched = lin.matched;
-  result.rms_m = std::sqrt(lin.squared_error_m2 /
-                           static_cast<double>(std::max<std::size_t>(lin.matched, 1)));
+  result.rms_m =
+      std::sqrt(lin.squared_error_m2 / static_cast<double>(std::max<std::size_t>(lin.matched, 1)));
   result.iterations = refined.iterations;
   return result;
 }
@@ -147,10 +148,9 @@ ScanMatch ScanMatcher::assess(const LinearizeAt& linearize, const Eigen::Vector3
 Pose2 ScanMatcher::search(const DistanceField& field, const std::vector<Eigen::Vector2d>& points,
                           const Pose2& initial, const SearchWindow& window) const {
   const std::optional<PosePrior> prior = prior_at(initial, std::nullopt);
-  return search_field(field, points, initial,
-                      lattice(within_prior(window, prior), field.resolution_m(),
-                              rotation_scale(points)),
-                      prior);
+  return search_field(
+      field, points, initial,
+      lattice(within_prior(window, prior), field.resolution_m(), rotation_scale(points)), prior);
 }
 
 Pose2 ScanMatcher::search_field(const DistanceField& field,
@@ -181,15 +181,14 @@ Pose2 ScanMatcher::search_field(const DistanceField& field,
       if (!on_cells) {
         for (int dy = -steps; dy <= steps; ++dy)
           for (int dx = -steps; dx <= steps; ++dx)
-            *score++ += likelihood[field.code(cell_of(
-                p + lattice.linear_step_m * Eigen::Vector2d(dx, dy), resolution))];
+            *score++ += likelihood[field.code(
+                cell_of(p + lattice.linear_step_m * Eigen::Vector2d(dx, dy), resolution))];
         continue;
       }
       const Cell cell = cell_of(p, resolution);
-      field.for_each_code_in({cell.x - steps, cell.y - steps}, {cell.x + steps, cell.y + steps},
-                             [&](const Cell&, DistanceField::Code code) {
-                               *score++ += likelihood[code];
-                             });
+      field.for_each_code_in(
+          {cell.x - steps, cell.y - steps}, {cell.x + steps, cell.y + steps},
+          [&](const Cell&, DistanceField::Code code) { *score++ += likelihood[code]; });
     }
   };
   return exhaustive_search(initial, lattice, score_heading, [&](const LatticeOffset& offset) {
@@ -280,9 +279,8 @@ ScanMatch ScanMatcher::match(const SensedPoints& map, const SensedPoints& scan,
   invalid.points = scan.points.size();
   if (map.points.empty() || scan.points.empty()) return invalid;
   const PointToLineOptions& o = options_.point_to_line;
-  const PointMap target(orient_points(map, o.normal_radius_m, o.max_normal_radius_m,
-                                      o.blob_radius_m),
-                        o.gate_m);
+  const PointMap target(
+      orient_points(map, o.normal_radius_m, o.max_normal_radius_m, o.blob_radius_m), o.gate_m);
   const OrientedPoints points =
       orient_points(scan, o.normal_radius_m, o.max_normal_radius_m, o.blob_radius_m);
   const double lever = rotation_scale(points.points);
@@ -296,8 +294,8 @@ ScanMatch ScanMatcher::match(const SensedPoints& map, const SensedPoints& scan,
   // ICP associates anew at every pose: its costs at two poses do not compare, no line search.
   PoseRefinementOptions r = refinement(prior, start, l, 0.01 * options_.sigma_m);
   r.line_search = false;
-  ScanMatch result = assess(linearize, start, refine_pose(linearize, {}, start, lever, r), lever,
-                            prior);
+  ScanMatch result =
+      assess(linearize, start, refine_pose(linearize, {}, start, lever, r), lever, prior);
   result.points = points.points.size();
   result.valid = result.matched >= options_.min_points &&
                  static_cast<double>(result.matched) >=

@@ -139,8 +139,9 @@ class ScanMatcher {
   std::optional<PosePrior> prior_at(const Pose2& initial,
                                     const std::optional<PosePrior>& given) const;
   SearchLattice lattice(const SearchWindow& window, double cell_m, double lever_m) const;
-  PoseRefinementOptions refinement(const std::optional<PosePrior>& prior, const Eigen::Vector3d& start,
-                               const SearchLattice& lattice, double tolerance_m) const;
+  PoseRefinementOptions refinement(const std::optional<PosePrior>& prior,
+                                   const Eigen::Vector3d& start, const SearchLattice& lattice,
+                                   double tolerance_m) const;
   Pose2 search_field(const DistanceField& field, const std::vector<Eigen::Vector2d>& points,
                      const Pose2& initial, const SearchLattice& lattice,
                      const std::optional<PosePrior>& prior) const;

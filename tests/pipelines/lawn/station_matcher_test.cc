@@ -1,12 +1,11 @@
 // The lawn's station matcher: ScanMatcher on point sets with station_matcher_options() (oriented
 // normals, point-to-line ICP, a prior), recovering known offsets of a garden's walls and posts.
-#include "laserslam/matching/scan_matcher.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "laserslam/common/random.h"
+#include "laserslam/matching/scan_matcher.h"
 #include "laserslam/pipelines/lawn/station_refinement.h"
 
 namespace laserslam {
@@ -44,7 +43,7 @@ const Eigen::Vector2d kOrigin(0.0, 0.0);
 TEST(StationMatcher, IdentityWhenAlreadyAligned) {
   const ScanMatcher matcher(station_matcher_options());
   const ScanMatch match = matcher.match(seen_from(garden_points(1, 0.01), kOrigin),
-                                             seen_from(garden_points(2, 0.01), kOrigin));
+                                        seen_from(garden_points(2, 0.01), kOrigin));
   ASSERT_TRUE(match.valid);
   EXPECT_LT(match.pose.translation().norm(), 0.003) << match.pose;
   EXPECT_LT(std::abs(match.pose.theta()), 0.001);

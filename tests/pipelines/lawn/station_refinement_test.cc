@@ -46,7 +46,8 @@ TEST(StationRefinement, PlacesStationsRelativeToEachOtherToAFewMillimetres) {
   for (const double robust : {0.0, 0.03}) {
     StationRefinementOptions options;
     options.robust_pair_m = robust;
-    const StationRefinement refined = refine_stations(stations, ScanMatcher(station_matcher_options()), options);
+    const StationRefinement refined =
+        refine_stations(stations, ScanMatcher(station_matcher_options()), options);
     ASSERT_EQ(refined.corrections.size(), truth.size());
     // Errors relative to the set's mean error: GPS spreads them over centimetres...
     const auto spread = [&](const std::vector<Eigen::Vector2d>& estimates) {
@@ -80,7 +81,8 @@ TEST(StationRefinement, AStationWithNothingInCommonKeepsItsGpsPose) {
   stations.back().center = {100.0, 100.0};  // far from the others: never paired
   for (auto& p : stations.back().points.points) p += Eigen::Vector2d(98.0, 98.0);
   for (auto& p : stations.back().points.sensors) p = stations.back().center;
-  const StationRefinement refined = refine_stations(stations, ScanMatcher(station_matcher_options()), {});
+  const StationRefinement refined =
+      refine_stations(stations, ScanMatcher(station_matcher_options()), {});
   EXPECT_EQ(refined.matched_pairs[2], 0U);
   EXPECT_LT(refined.corrections[2].translation().norm(), 1e-9);
   EXPECT_GT(refined.matched_pairs[0], 0U);

@@ -159,8 +159,8 @@ Eigen::VectorXd solve_increments(const NormalEquations& priors,
 
 ScanMatcherOptions station_matcher_options() {
   ScanMatcherOptions o;
-  o.sigma_m = 0.01;              // range noise of a point-to-line residual
-  o.coarse_sigma_factor = 5.0;   // the search's likelihood fields: 5 cm
+  o.sigma_m = 0.01;             // range noise of a point-to-line residual
+  o.coarse_sigma_factor = 5.0;  // the search's likelihood fields: 5 cm
   o.max_iterations = 20;
   o.search_linear_window_m = 1.0;
   o.search_angular_window_rad = 0.04;

@@ -54,12 +54,12 @@ struct StationRefinement {
 };
 
 // Refines GPS station poses with the level scans: every pair of nearby stations is matched
-// (ScanMatcher on point sets, scan j against scan i), each accepted match a relative-pose constraint
-// weighted by its information; with a Gaussian prior per station from GPS, the corrections are
-// the least-squares solution of this small pose graph (linearised for small corrections; a few
-// iterations re-match at the corrected poses). Unlike matching each station against a merged
-// map, every station is placed by all its overlaps at once, and a station the scene does not
-// constrain keeps its GPS pose.
+// (ScanMatcher on point sets, scan j against scan i), each accepted match a relative-pose
+// constraint weighted by its information; with a Gaussian prior per station from GPS, the
+// corrections are the least-squares solution of this small pose graph (linearised for small
+// corrections; a few iterations re-match at the corrected poses). Unlike matching each station
+// against a merged map, every station is placed by all its overlaps at once, and a station the
+// scene does not constrain keeps its GPS pose.
 StationRefinement refine_stations(const std::vector<StationPoints>& stations,
                                   const ScanMatcher& matcher,
                                   const StationRefinementOptions& options);
