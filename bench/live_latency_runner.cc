@@ -7,10 +7,15 @@
 // served by the emulators from the simulator in this process, the live front end on the other
 // side. One line per configuration:
 //
-//   live_latency_runner [--seconds S] [--particles N] [--queue N] [--only slam|headslam|navigate]
+//   live_latency_runner [--seconds S] [--particles N] [--queue N] [--max-scan-age S]
+//                       [--only slam|headslam|navigate]
 //
 // --queue: how many scans may wait for the estimator (live.queue_scans, default 25) before the
 // oldest is dropped; a queue of 1 drops the scans that arrive during a filter update.
+// --max-scan-age: navigate's bound on the age of a scan the loop takes (DevicePlatformOptions::
+// max_scan_age_s, default 0.25 s); the scans a slow control cycle leaves waiting are caught up
+// before the next command. navigate also prints the loop thread's CPU time per control cycle
+// and the age of the newest scan when each command is sent.
 //
 // On a shared machine the wall-clock latencies and drop counts are "under load" figures; the
 // CPU time per processed scan (driver, recording, estimator; the emulator's thread apart) is the
@@ -67,6 +72,44 @@ class ScanCpuMeter {
  private:
   double last_s_ = -1.0;
   std::vector<double> costs_s_;
+};
+
+// The navigation loop's platform, measured: the loop thread's CPU time from one command to the
+// next (navigation, steering, localization and mapping of every reading taken, a grid rebuild;
+// the waiting for a scan costs none) and the readings caught up after a slow cycle.
+class MeteredPlatform : public NavigationPlatform {
+ public:
+  explicit MeteredPlatform(DevicePlatform& platform) : platform_(&platform) {}
+  std::optional<RobotStep> observe() override { return returned(platform_->observe()); }
+  std::optional<RobotStep> step(double speed_mps, double turn_rate_radps) override {
+    cycle_costs_s_.push_back(thread_cpu_seconds() - cycle_start_s_);
+    return returned(platform_->step(speed_mps, turn_rate_radps));
+  }
+  std::optional<RobotStep> arrived() override {
+    auto reading = platform_->arrived();
+    if (reading) ++caught_up_;
+    return reading;
+  }
+  void localized(const Pose2& estimate) override { platform_->localized(estimate); }
+  double time_s() const override { return platform_->time_s(); }
+  double speed_mps() const override { return platform_->speed_mps(); }
+  std::size_t collisions() const override { return platform_->collisions(); }
+  double path_length_m() const override { return platform_->path_length_m(); }
+  bool has_truth() const override { return platform_->has_truth(); }
+  std::string end_reason() const override { return platform_->end_reason(); }
+
+  const std::vector<double>& cycle_costs_s() const { return cycle_costs_s_; }
+  std::size_t caught_up() const { return caught_up_; }
+
+ private:
+  std::optional<RobotStep> returned(std::optional<RobotStep> reading) {
+    cycle_start_s_ = thread_cpu_seconds();
+    return reading;
+  }
+  DevicePlatform* platform_;
+  double cycle_start_s_ = 0.0;
+  std::vector<double> cycle_costs_s_;
+  std::size_t caught_up_ = 0;
 };
 
 // An emulator in a thread of its own, until stopped.
@@ -200,7 +243,7 @@ void run_headslam_live(double seconds, std::size_t particles, std::size_t queue)
   std::filesystem::remove_all(directory);
 }
 
-void run_navigate_live(double seconds, std::size_t particles) {
+void run_navigate_live(double seconds, std::size_t particles, double max_scan_age_s) {
   ScenarioOptions scenario = device_scenario("wheelchair-outdoor", "", "lms1xx");  // 50 Hz
   NavigationRunOptions options;
   options.fastslam.particles = particles;
@@ -221,15 +264,33 @@ void run_navigate_live(double seconds, std::size_t particles) {
   source.set_end_time(steady_seconds() + seconds);
   const auto directory = scratch("navigate");
   const double cpu_before = cpu_seconds();
-  LiveScanFeed feed(source, directory / "input.clf", 1, 0.5);
-  DevicePlatform platform(feed, link, {scenario.laser_mount.planar(), 1.0}, nullptr);
-  const NavigationRunResult result = run_navigation(platform, site, task, options);
+  LiveScanFeed feed(source, directory / "input.clf", kNavigationQueueScans, 0.5);
+  DevicePlatformOptions platform_options;
+  platform_options.laser_mount = scenario.laser_mount.planar();
+  if (max_scan_age_s > 0.0) platform_options.max_scan_age_s = max_scan_age_s;
+  DevicePlatform platform(feed, link, platform_options, nullptr);
+  MeteredPlatform metered(platform);
+  const NavigationRunResult result = run_navigation(metered, site, task, options);
   feed.stop();
   feed.finish();
   source.close();
   const double emulator_cpu = emulator.stop();
-  report("navigate wheelchair LMS1xx 50 Hz", platform.statistics(),
+  const LiveStatistics statistics = platform.statistics();
+  report("navigate wheelchair LMS1xx 50 Hz", statistics,
          cpu_seconds() - cpu_before - emulator_cpu, emulator_cpu);
+  const auto& costs = metered.cycle_costs_s();
+  const auto& ages = statistics.command_ages_s;
+  const auto slow = std::count_if(costs.begin(), costs.end(), [](double c) { return c > 0.02; });
+  std::printf(
+      "  loop thread CPU per control cycle: median %.1f ms, p99 %.1f ms, max %.1f ms, %zd of %zu "
+      "over 20 ms; %zu scans caught up after a slow cycle\n"
+      "  command age (newest scan's arrival to the command): median %.1f ms, p99 %.1f ms, max "
+      "%.1f ms (bound on a scan taken: %.0f ms)\n",
+      1e3 * percentile(costs, 0.5), 1e3 * percentile(costs, 0.99),
+      costs.empty() ? 0.0 : 1e3 * *std::max_element(costs.begin(), costs.end()), slow,
+      costs.size(), metered.caught_up(), 1e3 * percentile(ages, 0.5), 1e3 * percentile(ages, 0.99),
+      ages.empty() ? 0.0 : 1e3 * *std::max_element(ages.begin(), ages.end()),
+      1e3 * platform_options.max_scan_age_s);
   std::printf("  (%s)\n", result.summary().c_str());
   std::filesystem::remove_all(directory);
 }
@@ -240,12 +301,14 @@ int main(int argc, char** argv) {
   double seconds = 20.0;
   std::size_t particles = 30;
   std::size_t queue = LiveSlamOptions{}.queue_scans;
+  double max_scan_age_s = 0.0;  // 0: DevicePlatformOptions' default
   std::string only;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (std::strcmp(argv[i], "--seconds") == 0) seconds = std::atof(argv[i + 1]);
     if (std::strcmp(argv[i], "--particles") == 0) particles = std::stoul(argv[i + 1]);
     if (std::strcmp(argv[i], "--only") == 0) only = argv[i + 1];
     if (std::strcmp(argv[i], "--queue") == 0) queue = std::stoul(argv[i + 1]);
+    if (std::strcmp(argv[i], "--max-scan-age") == 0) max_scan_age_s = std::atof(argv[i + 1]);
   }
   std::printf(
       "live processing on device streams, %zu particles, queue %zu, %.0f s per configuration\n",
@@ -258,6 +321,6 @@ int main(int argc, char** argv) {
              queue);
   }
   if (only.empty() || only == "headslam") run_headslam_live(seconds, particles, queue);
-  if (only.empty() || only == "navigate") run_navigate_live(seconds, particles);
+  if (only.empty() || only == "navigate") run_navigate_live(seconds, particles, max_scan_age_s);
   return 0;
 }

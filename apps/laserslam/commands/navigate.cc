@@ -93,10 +93,12 @@ NavigationRunResult navigate_devices(const NavigateArguments& arguments,
                           std::string(link.hello().clock == ScanClock::kHost ? "host" : "device") +
                           " clock: the scanner must too (leave out clock=)");
   }
-  // Lock-step: every scan is a control cycle and waits; real time: the newest one is taken.
-  const std::size_t queue = link.hello().lock_step ? 1000 : 1;
-  LiveScanFeed feed(device.source(), std::filesystem::path(arguments.out) / "input.clf", queue,
-                    arguments.live.live.flush_interval_s, arguments.live.live.max_scans);
+  // Lock-step: every scan is a control cycle and waits. Real time: the scans a slow cycle could
+  // not take wait too and are caught up; DevicePlatform drops those older than its
+  // max_scan_age_s, so the queue's bound only caps memory.
+  LiveScanFeed feed(device.source(), std::filesystem::path(arguments.out) / "input.clf",
+                    kNavigationQueueScans, arguments.live.live.flush_interval_s,
+                    arguments.live.live.max_scans);
   DevicePlatform platform(feed, link, {scenario.laser_mount.planar(), 1.0}, &device.stop(),
                           [&](const DeviceEvent& e) { device.console().event(e); });
   NavigationRunResult result = run_navigation(platform, site, task, options, progress, live);

@@ -122,5 +122,48 @@ TEST(DeviceNavigation, LockStepLoopThroughTheEmulatorIsTheInProcessRun) {
   EXPECT_EQ(device.live.latencies_s.size(), in_process.truth.size() - 1);
 }
 
+// Real time: the scans that came while the loop was busy (here: asleep for six scan periods)
+// wait; step() returns the oldest and arrived() every other one that had come by the command,
+// in order, none dropped, then nothing (it does not wait for the next).
+TEST(DeviceNavigation, RealTimeScansThatCameDuringASlowCycleAreAllTakenInOrder) {
+  const ScenarioOptions scenario =
+      scenario_for_device(scenario_defaults("wheelchair-outdoor"), "lms1xx");  // 50 Hz
+  DeviceEmulationOptions serve;
+  serve.device = "lms1xx";
+  serve.port = 0;
+  serve.platform_port = 0;
+  ServedChair chair(scenario, serve);
+  const ServedEndpoints endpoints = chair.endpoints();
+  PlatformLink link(endpoints.platform_uri, 5.0);
+  ASSERT_FALSE(link.hello().lock_step);
+  DeviceOptions device;
+  device.lms1xx.range_max_m = scenario.laser.range_max_m;
+  DeviceSource source(open_device(parse_sensor_uri(endpoints.device_uri), device),
+                      device.reconnect);
+  testing::TemporaryDirectory dir;
+  LiveScanFeed feed(source, dir / "input.clf", kNavigationQueueScans, 0.5);
+  DevicePlatform platform(feed, link, {scenario.laser_mount.planar(), 5.0}, nullptr);
+
+  const auto first = platform.observe();
+  ASSERT_TRUE(first) << platform.end_reason();
+  std::this_thread::sleep_for(std::chrono::milliseconds(120));  // a slow cycle
+  std::vector<RobotStep> taken;
+  if (auto reading = platform.step(0.0, 0.0)) taken.push_back(*reading);
+  while (auto reading = platform.arrived()) taken.push_back(*reading);
+  ASSERT_GE(taken.size(), 2u) << "no backlog after six scan periods";
+  double previous_s = first->timestamp_s;
+  for (const RobotStep& reading : taken) {
+    EXPECT_GT(reading.timestamp_s, previous_s);
+    previous_s = reading.timestamp_s;
+  }
+  const LiveStatistics statistics = platform.statistics();
+  EXPECT_EQ(statistics.processed, 1 + taken.size());
+  EXPECT_EQ(statistics.dropped, 0u);
+  ASSERT_EQ(statistics.command_ages_s.size(), 1u);
+  EXPECT_GE(statistics.command_ages_s[0], 0.1);  // the command came after the sleep
+  feed.stop();
+  feed.finish();
+}
+
 }  // namespace
 }  // namespace laserslam

@@ -76,6 +76,14 @@ std::optional<ScanArrival> LiveScanFeed::pop(double timeout_s) {
   return next;
 }
 
+std::optional<ScanArrival> LiveScanFeed::pop_arrived_by(double host_s) {
+  std::lock_guard lock(mutex_);
+  if (queue_.empty() || queue_.front().arrival_s > host_s) return std::nullopt;
+  ScanArrival next = std::move(queue_.front());
+  queue_.pop_front();
+  return next;
+}
+
 void LiveScanFeed::finish() {
   if (reader_.joinable()) reader_.join();
   std::lock_guard lock(log_mutex_);
@@ -100,6 +108,12 @@ void set_live_metrics(Metrics& metrics, const LiveStatistics& statistics) {
   metrics.set("live_latency_median_s", percentile(statistics.latencies_s, 0.5));
   metrics.set("live_latency_p99_s", percentile(statistics.latencies_s, 0.99));
   metrics.set("live_wall_time_s", statistics.wall_s);
+  const auto& ages = statistics.command_ages_s;
+  if (!ages.empty()) {
+    metrics.set("live_command_age_median_s", percentile(ages, 0.5));
+    metrics.set("live_command_age_p99_s", percentile(ages, 0.99));
+    metrics.set("live_command_age_max_s", *std::max_element(ages.begin(), ages.end()));
+  }
 }
 
 double percentile(std::vector<double> values, double fraction) {

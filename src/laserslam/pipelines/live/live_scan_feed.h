@@ -30,6 +30,9 @@ struct LiveStatistics {
   std::size_t snapshots = 0;
   // Per processed scan: host time from the arrival of its telegram's last byte to its pose.
   std::vector<double> latencies_s;
+  // Per command (navigate): host time from the arrival of the newest scan the command was
+  // computed on to its sending.
+  std::vector<double> command_ages_s;
   double wall_s = 0.0;
 };
 
@@ -50,6 +53,9 @@ class LiveScanFeed {
   // The next scan; nullopt at the end (or, with a timeout, when none came within it).
   std::optional<ScanArrival> pop();
   std::optional<ScanArrival> pop(double timeout_s);
+  // The oldest waiting scan if its telegram reached the host by `host_s` (host_seconds()),
+  // without waiting: the backlog of a moment, not what comes after it.
+  std::optional<ScanArrival> pop_arrived_by(double host_s);
   // Another stream's measurement (odometry, IMU) into the same recording, from any thread.
   void record(const Measurement& measurement);
   // Ends the reading at the next scan (the consumer is done before the device is).
@@ -81,7 +87,8 @@ class LiveScanFeed {
 };
 
 // The live_* keys of metrics.json: live_scans_received/processed/dropped, live_snapshots,
-// live_latency_median_s/p99_s, live_wall_time_s.
+// live_latency_median_s/p99_s, live_wall_time_s; live_command_age_median_s/p99_s/max_s when
+// commands were sent.
 void set_live_metrics(Metrics& metrics, const LiveStatistics& statistics);
 
 // Median and 99th percentile (nearest rank) of `values`; 0 when empty.

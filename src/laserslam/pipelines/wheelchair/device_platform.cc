@@ -24,16 +24,24 @@ DevicePlatform::DevicePlatform(LiveScanFeed& feed, PlatformLink& link,
       events_(std::move(events)),
       start_s_(steady_seconds()) {}
 
-std::optional<RobotStep> DevicePlatform::observe() { return next_reading(); }
+std::optional<RobotStep> DevicePlatform::observe() { return next_reading(true); }
 
 std::optional<RobotStep> DevicePlatform::step(double speed_mps, double turn_rate_radps) {
+  if (!end_reason_.empty()) return std::nullopt;
   try {
+    command_sent_s_ = host_seconds();
+    command_ages_s_.push_back(command_sent_s_ - last_arrival_s_);
     link_->send({speed_mps, turn_rate_radps});
   } catch (const DeviceError& error) {
     end(std::string("platform link lost: ") + error.what());
     return std::nullopt;
   }
-  return next_reading();
+  return next_reading(true);
+}
+
+std::optional<RobotStep> DevicePlatform::arrived() {
+  if (link_->hello().lock_step || !end_reason_.empty()) return std::nullopt;
+  return next_reading(false);
 }
 
 void DevicePlatform::localized(const Pose2& /*estimate*/) {
@@ -86,19 +94,35 @@ std::optional<Message> DevicePlatform::nearest(std::deque<Message>& messages, do
   return best;
 }
 
-std::optional<RobotStep> DevicePlatform::next_reading() {
+// The next scan the loop takes: waiting for one (wait), or only one that had arrived by the last
+// command; in real time, those older than max_scan_age_s are dropped on the way.
+std::optional<ScanArrival> DevicePlatform::next_scan(bool wait) {
+  for (;;) {
+    if (stop_ != nullptr && *stop_) {
+      end("interrupted");
+      return std::nullopt;
+    }
+    auto arrival = wait ? feed_->pop(0.05) : feed_->pop_arrived_by(command_sent_s_);
+    if (!arrival) {
+      if (!wait) return std::nullopt;
+      if (!feed_->ended()) continue;
+      end("the scanner's stream ended");
+      return std::nullopt;
+    }
+    if (!link_->hello().lock_step &&
+        host_seconds() - arrival->arrival_s > options_.max_scan_age_s) {
+      ++stale_;
+      continue;
+    }
+    return arrival;
+  }
+}
+
+std::optional<RobotStep> DevicePlatform::next_reading(bool wait) {
   try {
     for (;;) {
-      if (stop_ != nullptr && *stop_) {
-        end("interrupted");
-        return std::nullopt;
-      }
-      auto arrival = feed_->pop(0.05);
-      if (!arrival) {
-        if (!feed_->ended()) continue;
-        end("the scanner's stream ended");
-        return std::nullopt;
-      }
+      auto arrival = next_scan(wait);
+      if (!arrival) return std::nullopt;
       const double t = arrival->scan.timestamp_s;
       const bool heard = read_platform_until(t);
       const auto odometry = heard ? nearest(odometry_, t) : std::nullopt;
@@ -149,8 +173,9 @@ LiveStatistics DevicePlatform::statistics() const {
   LiveStatistics statistics;
   statistics.received = feed_->received();
   statistics.processed = processed_;
-  statistics.dropped = feed_->dropped() + unpaired_;
+  statistics.dropped = feed_->dropped() + unpaired_ + stale_;
   statistics.latencies_s = latencies_s_;
+  statistics.command_ages_s = command_ages_s_;
   statistics.wall_s = steady_seconds() - start_s_;
   return statistics;
 }

@@ -20,6 +20,12 @@ class NavigationPlatform {
   // Commands one control cycle and returns the reading after it; nullopt when the platform can
   // go on no more (a stop request, a link lost for good; end_reason() says which).
   virtual std::optional<RobotStep> step(double speed_mps, double turn_rate_radps) = 0;
+  // Real time: a further reading that had already arrived when the last command was sent (the
+  // loop was busy for longer than a scan period), without waiting; nullopt when there is none.
+  // The loop localizes and maps on every one of them before it computes the next command, so
+  // that command acts on the newest reading. A simulator or a lock-step platform has none: it
+  // moves once per command.
+  virtual std::optional<RobotStep> arrived() { return std::nullopt; }
   // The loop's estimate of the pose of the last reading (a live platform measures its latency).
   virtual void localized(const Pose2& /*estimate*/) {}
   virtual double time_s() const = 0;  // of the last reading

@@ -279,18 +279,26 @@ class ClosedLoop {
       result_.stopped_by = platform_.end_reason();
       return false;
     }
-    step_ = std::move(*next);
     ++cycles_;
-    estimate_ = localizer_.update(step_);
-    platform_.localized(estimate_);
-    if (platform_.has_truth()) errors_.add(estimate_, step_.truth.pose);
-    mapper_.insert(step_.scan, estimate_ * step_.scan.laser_offset);
+    take(std::move(*next));
+    // Real time: the readings that came while this cycle ran (a plan, a grid rebuild) are
+    // localized and mapped on too; the next command is computed on the newest of them.
+    while (std::optional<RobotStep> waiting = platform_.arrived()) take(std::move(*waiting));
     if (platform_.time_s() - last_grid_update_s_ >= options_.grid_update_period_s) {
       planning_.reset_obstacles(prior_.obstacle_cells(), mapper_.grid());
       last_grid_update_s_ = platform_.time_s();
     }
-    record();
     return true;
+  }
+
+  // Localization and the laser map on one reading.
+  void take(RobotStep reading) {
+    step_ = std::move(reading);
+    estimate_ = localizer_.update(step_);
+    platform_.localized(estimate_);
+    if (platform_.has_truth()) errors_.add(estimate_, step_.truth.pose);
+    mapper_.insert(step_.scan, estimate_ * step_.scan.laser_offset);
+    record();
   }
 
   void record() {
