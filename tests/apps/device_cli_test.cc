@@ -1,7 +1,11 @@
 // `laserslam sim --serve` and `laserslam record` end to end: the emulator in one process, the
 // recorder in another, faults injected from the command line, SIGINT in the middle.
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
 #include <signal.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <thread>
@@ -150,7 +154,60 @@ TEST(DeviceCli, RefusedConnectionGivesUpWithAClearMessage) {
             std::string::npos)
       << result.error;
   EXPECT_NE(result.error.find("gave up after 2 attempts"), std::string::npos) << result.error;
-  EXPECT_TRUE(read_scans(dir / "run.clf").empty());  // a valid, empty log
+  EXPECT_NE(result.error.find("laserslam: error: no scan came from lms1xx://127.0.0.1:1 in "),
+            std::string::npos)
+      << result.error;
+  EXPECT_FALSE(std::filesystem::exists(dir / "run.clf"));  // no empty log that looks recorded
+}
+
+// The last line of a CLI's stderr.
+std::string last_line(const std::string& text) {
+  const std::string trimmed = text.substr(0, text.find_last_not_of('\n') + 1);
+  return trimmed.substr(trimmed.rfind('\n') + 1);
+}
+
+TEST(DeviceCli, RefusedUntilTheDurationEndsIsAFailureWithoutALog) {
+  testing::TemporaryDirectory dir;
+  const auto out = dir / "run.mcap";
+  const auto result = testing::run_cli({"record", "--sensor", "lms1xx://127.0.0.1:1", "--out",
+                                        out.string(), "--duration", "0.5", "--set",
+                                        "reconnect.initial_delay_s=0.05"});
+  EXPECT_EQ(result.exit_code, 5);
+  const std::string line = last_line(result.error);
+  EXPECT_EQ(line.rfind("laserslam: error: no scan came from lms1xx://127.0.0.1:1 in 0.", 0), 0u)
+      << result.error;
+  EXPECT_NE(line.find("failed connection attempts, the last: tcp 127.0.0.1:1: connect: "
+                      "Connection refused); no log written to " +
+                      out.string()),
+            std::string::npos)
+      << result.error;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// A device that takes the connection and never answers (a listening socket nobody serves).
+TEST(DeviceCli, ADeviceThatNeverAnswersIsAFailureWithoutALog) {
+  const int listener = ::socket(AF_INET, SOCK_STREAM, 0);
+  ASSERT_GE(listener, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::bind(listener, reinterpret_cast<sockaddr*>(&address), sizeof(address)), 0);
+  ASSERT_EQ(::listen(listener, 16), 0);
+  socklen_t length = sizeof(address);
+  ASSERT_EQ(::getsockname(listener, reinterpret_cast<sockaddr*>(&address), &length), 0);
+  const std::string uri = "lms1xx://127.0.0.1:" + std::to_string(ntohs(address.sin_port));
+  testing::TemporaryDirectory dir;
+  const auto out = dir / "run.clf";
+  const auto result = testing::run_cli({"record", "--sensor", uri, "--out", out.string(),
+                                        "--duration", "0.6", "--set", "answer_timeout_s=0.1",
+                                        "--set", "reconnect.initial_delay_s=0.05"});
+  ::close(listener);
+  EXPECT_EQ(result.exit_code, 5);
+  const std::string line = last_line(result.error);
+  EXPECT_EQ(line.rfind("laserslam: error: no scan came from " + uri + " in 0.", 0), 0u)  // 0.6 s
+      << result.error;
+  EXPECT_NE(line.find("no log written to " + out.string()), std::string::npos) << result.error;
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 TEST(DeviceCli, AnOutputOfNoLogFormatIsAUsageError) {

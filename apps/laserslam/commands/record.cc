@@ -2,6 +2,8 @@
 // [--max-scans N]: a live sensor's scans written to a CARMEN or ROS 2 MCAP log as they arrive,
 // with the IMU samples an IMU logger writes beside the scanner merged in time order.
 #include <cstdio>
+#include <filesystem>
+#include <string>
 
 #include "cli.h"
 #include "commands.h"
@@ -54,6 +56,31 @@ void check_record_arguments(const RecordArguments& arguments) {
   }
 }
 
+// No scan came (the device refused, never answered, the duration or SIGINT ended the wait): the
+// log would be empty, which a reader takes for a recording of nothing; none is left at --out.
+[[noreturn]] void fail_without_scans(const RecordArguments& arguments, const DeviceSource& source,
+                                     const std::string& last_problem, double waited_s) {
+  std::error_code ignored;
+  std::filesystem::remove(arguments.out, ignored);
+  char text[64];
+  std::snprintf(text, sizeof(text), " in %.1f s", waited_s);
+  std::string message = "no scan came from " + arguments.sensor + text;
+  const std::size_t failed = source.statistics().failed_attempts;
+  // A source that gave up has said why on stderr already.
+  if (!source.failure() && !last_problem.empty()) {
+    message += " (" + std::to_string(failed) + " failed connection attempt" +
+               (failed == 1 ? "" : "s") + ", the last: " + last_problem + ")";
+  }
+  throw CommandFailed(kTaskFailed, message + "; no log written to " + arguments.out);
+}
+
+// A device event's problem without what the source does next ("; retrying in 1 s").
+std::string problem_of(const DeviceEvent& event) {
+  if (event.kind == DeviceEvent::Kind::kConnected) return {};
+  if (event.kind == DeviceEvent::Kind::kWarning) return event.message;
+  return event.message.substr(0, event.message.rfind("; "));
+}
+
 void run_record(const RecordArguments& arguments) {
   check_record_arguments(arguments);
   const DeviceOptions options = arguments.config.load(DeviceOptions{});
@@ -68,9 +95,14 @@ void run_record(const RecordArguments& arguments) {
   GrowingLog imu_log(arguments.imu);
   std::optional<ImuLogFollower> imu;
   if (!arguments.imu.empty()) imu.emplace(imu_log);
+  std::string last_problem;  // the device's last warning, for the message when no scan came
   DeviceSource source(
       open_device(uri, options), options.reconnect,
-      [&console](const DeviceEvent& e) { console.event(e); }, &stop);
+      [&console, &last_problem](const DeviceEvent& e) {
+        if (std::string problem = problem_of(e); !problem.empty()) last_problem = problem;
+        console.event(e);
+      },
+      &stop);
   const double start = monotonic_seconds();
   if (arguments.duration_s > 0.0) source.set_end_time(start + arguments.duration_s);
   std::size_t scans = 0;
@@ -92,6 +124,11 @@ void run_record(const RecordArguments& arguments) {
     console.status(text);
   }
   source.close();
+  if (scans == 0) {
+    log.close();
+    console.finish();
+    fail_without_scans(arguments, source, last_problem, monotonic_seconds() - start);
+  }
   const std::size_t imu_samples = imu ? finish_imu(*imu, last_scan_s, arguments, log, console) : 0;
   log.close();
   console.finish();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "laserslam/common/seconds_text.h"
 #include "laserslam/devices/device_error.h"
 
 namespace laserslam {
@@ -38,7 +39,7 @@ std::optional<std::vector<std::uint8_t>> Lms1xxDriver::transact(
     auto frame = left > 0.0 ? reader_->next(left) : std::nullopt;
     if (!frame) {
       throw DeviceError(name_ + ": no answer to '" + asked.type + " " + asked.name + "' within " +
-                        std::to_string(timeout_s) + " s");
+                        seconds_text(timeout_s));
     }
     const auto payload = cola_frame_payload(format_, *frame);
     const ColaHeader header = parse_cola_header(payload, format_);
@@ -163,6 +164,13 @@ std::optional<LaserScan> Lms1xxDriver::next_scan(double timeout_s) {
 
 void Lms1xxDriver::stop() noexcept {
   if (!stream_) return;
+  // A device that never sent a telegram in this session (a start that timed out) has nothing
+  // to stop and would only cost the four time-outs below.
+  if (!reader_ || reader_->statistics().frames == 0) {
+    reader_.reset();
+    stream_.reset();
+    return;
+  }
   constexpr double kTimeout = 0.3;  // best effort: the link may be gone
   const auto attempt = [&](const std::vector<std::uint8_t>& request) {
     try {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "laserslam/common/seconds_text.h"
 #include "laserslam/devices/device_error.h"
 
 namespace laserslam {
@@ -19,7 +20,7 @@ Lms200Telegram Lms200Driver::transact(const std::vector<std::uint8_t>& body, dou
     auto frame = left > 0.0 ? reader_->next(left) : std::nullopt;
     if (!frame) {
       throw DeviceError(name_ + ": no answer to command " + std::to_string(body[0]) + " within " +
-                        std::to_string(timeout_s).substr(0, 4) + " s");
+                        seconds_text(timeout_s));
     }
     if (frame->size() == 1) {
       if ((*frame)[0] == kLms200Nak) {
