@@ -18,6 +18,9 @@ struct MowerOptions {
   double tilt_rate_deg_s = 20.0;    // gimbal speed
   double settle_s = 0.3;            // wait after each gimbal move before scanning
   bool scan_while_driving = false;  // also level scans at the laser's rate between scan points
+  // Scans at the laser's rate all the time (turns, drives and gimbal moves too), as the
+  // scanner itself streams: what an emulated device serves (`sim --serve lms200`).
+  bool scan_continuously = false;
   double start_pause_s = 2.0;
 
   template <typename Visitor>
@@ -29,6 +32,7 @@ struct MowerOptions {
     v("tilt_rate_deg_s", tilt_rate_deg_s);
     v("settle_s", settle_s);
     v("scan_while_driving", scan_while_driving);
+    v("scan_continuously", scan_continuously);
     v("start_pause_s", start_pause_s);
   }
   void validate() const;

@@ -312,7 +312,12 @@ ScenarioRun make_scenario(const ScenarioOptions& options) {
   setup.imu.enabled = o.platform != Platform::kRobot && o.imu.enabled;
   if (o.platform == Platform::kMower) {
     const auto mower = build_mower(run);
-    for (const auto& scan : mower->scans()) setup.scan_times_s.push_back(scan.timestamp_s);
+    if (o.mower.scan_continuously) {
+      setup.scan_times_s =
+          regular_times(mower->start_time_s(), mower->end_time_s(), o.laser.scan_rate_hz);
+    } else {
+      for (const auto& scan : mower->scans()) setup.scan_times_s.push_back(scan.timestamp_s);
+    }
     setup.has_gimbal = true;
     setup.motion = mower;
   } else {

@@ -18,6 +18,9 @@ ScenarioOptions scenario_for_device(ScenarioOptions options, const std::string& 
   } else if (device == "lms200") {
     options.laser = sick_lms200();
     options.laser.scan_rate_hz = 37.5;  // 75 Hz rotation, two interlaced for 0.5°
+    // The scanner streams whatever the mower does; the lawn's own scans are only those at its
+    // scan points, seconds apart while it drives, which a driver takes for a stalled device.
+    options.mower.scan_continuously = true;
   } else if (device == "urg") {
     if (options.laser.model != "hokuyo-urg-04lx" && options.laser.model != "hokuyo-ust-10lx") {
       options.laser = hokuyo_urg_04lx();

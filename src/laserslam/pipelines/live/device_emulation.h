@@ -36,7 +36,8 @@ struct ServedEndpoints {
 
 // The scenario with the device's laser: lms1xx the SICK LMS100 at 50 Hz, lms200 the LMS200
 // at 37.5 Hz (0.5°; its serial line lets fewer through), urg the scenario's Hokuyo (URG-04LX
-// or UST-10LX) or else the URG-04LX. The mount and everything else stay.
+// or UST-10LX) or else the URG-04LX. A mower scans all the time (as its scanner streams).
+// The mount and everything else stay.
 ScenarioOptions scenario_for_device(ScenarioOptions options, const std::string& device);
 
 // The device's protocol for a scenario laser.
