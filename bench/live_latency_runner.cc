@@ -276,8 +276,8 @@ void run_navigate_live(double seconds, std::size_t particles, double max_scan_ag
   source.close();
   const double emulator_cpu = emulator.stop();
   const LiveStatistics statistics = platform.statistics();
-  report("navigate wheelchair LMS1xx 50 Hz", statistics,
-         cpu_seconds() - cpu_before - emulator_cpu, emulator_cpu);
+  report("navigate wheelchair LMS1xx 50 Hz", statistics, cpu_seconds() - cpu_before - emulator_cpu,
+         emulator_cpu);
   const auto& costs = metered.cycle_costs_s();
   const auto& ages = statistics.command_ages_s;
   const auto slow = std::count_if(costs.begin(), costs.end(), [](double c) { return c > 0.02; });
@@ -287,8 +287,8 @@ void run_navigate_live(double seconds, std::size_t particles, double max_scan_ag
       "  command age (newest scan's arrival to the command): median %.1f ms, p99 %.1f ms, max "
       "%.1f ms (bound on a scan taken: %.0f ms)\n",
       1e3 * percentile(costs, 0.5), 1e3 * percentile(costs, 0.99),
-      costs.empty() ? 0.0 : 1e3 * *std::max_element(costs.begin(), costs.end()), slow,
-      costs.size(), metered.caught_up(), 1e3 * percentile(ages, 0.5), 1e3 * percentile(ages, 0.99),
+      costs.empty() ? 0.0 : 1e3 * *std::max_element(costs.begin(), costs.end()), slow, costs.size(),
+      metered.caught_up(), 1e3 * percentile(ages, 0.5), 1e3 * percentile(ages, 0.99),
       ages.empty() ? 0.0 : 1e3 * *std::max_element(ages.begin(), ages.end()),
       1e3 * platform_options.max_scan_age_s);
   std::printf("  (%s)\n", result.summary().c_str());

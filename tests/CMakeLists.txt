@@ -30,6 +30,12 @@ add_test(NAME FoxgloveDecodesRunMcap
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/foxglove/check_run_mcap.sh"
                  "$<TARGET_FILE:laserslam_cli>" "${LASERSLAM_DATASETS_DIR}")
 set_tests_properties(FoxgloveDecodesRunMcap PROPERTIES SKIP_RETURN_CODE 77 LABELS apps)
+# `record --out FILE.mcap` against the LMS1xx emulator, ended by SIGINT, decoded by the same
+# libraries and compared with a CARMEN recording of the same stream (skipped without them).
+add_test(NAME FoxgloveDecodesRecordedMcap
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/foxglove/check_record_mcap.sh"
+                 "$<TARGET_FILE:laserslam_cli>")
+set_tests_properties(FoxgloveDecodesRecordedMcap PROPERTIES SKIP_RETURN_CODE 77 LABELS apps)
 
 # The function-length check's scan (scripts/check-function-length, run by scripts/lint) on C++
 # that tries to fool it: braces in strings, raw strings, comments, lambdas, initializer lists.

@@ -1,8 +1,11 @@
 #include "live.h"
 
+#include <time.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 
 #include "cli.h"
@@ -10,12 +13,29 @@
 namespace laserslam::cli {
 namespace {
 
-// The one piece of process-wide state a signal handler needs.
+// The process-wide state a signal handler needs: whether a stop was asked for, and when.
 std::atomic<bool> stop_requested{false};
+std::atomic<std::int64_t> first_signal_ns{0};
+
+// A repeat within this of the first signal is the same request sent twice: timeout(1) signals
+// its command and then the command's process group, which holds the command too.
+constexpr std::int64_t kRepeatWindowNs = 1'000'000'000;
+
+std::int64_t monotonic_ns() {  // clock_gettime is async-signal-safe
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  return static_cast<std::int64_t>(now.tv_sec) * 1'000'000'000 + now.tv_nsec;
+}
 
 void on_stop_signal(int signal_number) {
-  stop_requested = true;
-  std::signal(signal_number, SIG_DFL);  // a second signal ends the process
+  const std::int64_t now_ns = monotonic_ns();
+  if (!stop_requested.exchange(true)) {
+    first_signal_ns = now_ns;
+    return;
+  }
+  if (now_ns - first_signal_ns < kRepeatWindowNs) return;
+  std::signal(signal_number, SIG_DFL);  // a second request ends the process
+  std::raise(signal_number);
 }
 
 }  // namespace

@@ -9,7 +9,8 @@
 namespace laserslam::cli {
 
 // SIGINT and SIGTERM set the returned flag instead of killing the process, so that a live run
-// closes its files and finishes its outputs; a second signal kills as usual.
+// closes its files and finishes its outputs; a second signal a second or more after the first
+// kills as usual (one sooner is the same request twice: timeout(1) sends it so).
 const std::atomic<bool>& install_stop_signals();
 
 // The live commands' terminal: a status line redrawn on a TTY (quiet when piped) and the

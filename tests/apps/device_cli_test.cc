@@ -69,8 +69,9 @@ TEST(DeviceCli, SigintLeavesACompleteValidLog) {
 }
 
 // The same stream twice (same scenario seed, device clock): into a CARMEN log until 20 scans,
-// and into an MCAP log until SIGINT. The MCAP log is complete (summary, closing magic) and holds
-// the CARMEN log's scans: same stamps, geometry and ranges (float32 in sensor_msgs/LaserScan).
+// and into an MCAP log until SIGINT (sent twice, as timeout(1) does). The MCAP log is complete
+// (summary, closing magic) and holds the CARMEN log's scans: same stamps, geometry and ranges
+// (float32 in sensor_msgs/LaserScan).
 TEST(DeviceCli, RecordsAnMcapLogValidAfterSigintWithTheScansOfTheClfRecording) {
   testing::TemporaryDirectory dir;
   const std::vector<std::string> serve = {
@@ -97,6 +98,10 @@ TEST(DeviceCli, RecordsAnMcapLogValidAfterSigintWithTheScansOfTheClfRecording) {
     for (int i = 0; i < 300 && read_scans(mcap_log).size() < 20; ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
+    // Interrupted as `timeout -s INT` interrupts: the signal to the command, then (here 50 ms
+    // later) to its process group: one request, not a second one that kills.
+    recorder.signal(SIGINT);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
     recorder.signal(SIGINT);
     ASSERT_EQ(recorder.wait(10.0), 0) << recorder.error_output();
     const auto summary = recorder.read_line(1.0);
@@ -169,9 +174,9 @@ std::string last_line(const std::string& text) {
 TEST(DeviceCli, RefusedUntilTheDurationEndsIsAFailureWithoutALog) {
   testing::TemporaryDirectory dir;
   const auto out = dir / "run.mcap";
-  const auto result = testing::run_cli({"record", "--sensor", "lms1xx://127.0.0.1:1", "--out",
-                                        out.string(), "--duration", "0.5", "--set",
-                                        "reconnect.initial_delay_s=0.05"});
+  const auto result =
+      testing::run_cli({"record", "--sensor", "lms1xx://127.0.0.1:1", "--out", out.string(),
+                        "--duration", "0.5", "--set", "reconnect.initial_delay_s=0.05"});
   EXPECT_EQ(result.exit_code, 5);
   const std::string line = last_line(result.error);
   EXPECT_EQ(line.rfind("laserslam: error: no scan came from lms1xx://127.0.0.1:1 in 0.", 0), 0u)

@@ -30,9 +30,11 @@ class BusyLoopPlatform : public SimulatedPlatform {
   std::optional<RobotStep> step(double speed_mps, double turn_rate_radps) override {
     commanded_after_.push_back(localized_time_s_);
     newest_when_commanded_.push_back(newest_time_s_);
-    std::optional<RobotStep> first = handed_out(SimulatedPlatform::step(speed_mps, turn_rate_radps));
+    std::optional<RobotStep> first =
+        handed_out(SimulatedPlatform::step(speed_mps, turn_rate_radps));
     for (int i = 1; i < periods_ && first; ++i) {
-      if (auto later = SimulatedPlatform::step(speed_mps, turn_rate_radps)) waiting_.push_back(*later);
+      if (auto later = SimulatedPlatform::step(speed_mps, turn_rate_radps))
+        waiting_.push_back(*later);
     }
     return first;
   }
@@ -67,15 +69,14 @@ TEST(NavigationCatchUp, EveryReadingIsLocalizedAndEachCommandActsOnTheNewest) {
   ScenarioOptions scenario = scenario_defaults("wheelchair-outdoor");
   NavigationRunOptions options;
   options.localization = Localization::kOdometry;  // the policy, not the filter, is under test
-  options.max_time_s = 5.0;  // 10 Hz: 16 commands
+  options.max_time_s = 5.0;                        // 10 Hz: 16 commands
   const NavigationSite site = make_navigation_site(scenario, options);
   const auto task = random_task(site, options, 1);
   ASSERT_TRUE(task);
-  BusyLoopPlatform platform(
-      std::make_unique<RobotSimulation>(scenario_world(scenario),
-                                        robot_simulation_options(scenario), task->start,
-                                        scenario.start_time_s),
-      3);
+  BusyLoopPlatform platform(std::make_unique<RobotSimulation>(scenario_world(scenario),
+                                                              robot_simulation_options(scenario),
+                                                              task->start, scenario.start_time_s),
+                            3);
   const NavigationRunResult result = run_navigation(platform, site, *task, options);
 
   const std::size_t commands = platform.commanded_after_.size();
