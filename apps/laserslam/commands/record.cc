@@ -81,6 +81,14 @@ std::string problem_of(const DeviceEvent& event) {
   return event.message.substr(0, event.message.rfind("; "));
 }
 
+void show_progress(LiveConsole& console, const std::string& sensor, std::size_t scans,
+                   double elapsed_s, std::size_t reconnections) {
+  char text[160];
+  std::snprintf(text, sizeof(text), "recording %s: %zu scans, %.1f scans/s, %zu reconnections",
+                sensor.c_str(), scans, elapsed_s > 0 ? scans / elapsed_s : 0.0, reconnections);
+  console.status(text);
+}
+
 void run_record(const RecordArguments& arguments) {
   check_record_arguments(arguments);
   const DeviceOptions options = arguments.config.load(DeviceOptions{});
@@ -116,12 +124,8 @@ void run_record(const RecordArguments& arguments) {
     }
     log.append(*measurement);
     ++scans;
-    const double elapsed = monotonic_seconds() - start;
-    char text[160];
-    std::snprintf(text, sizeof(text), "recording %s: %zu scans, %.1f scans/s, %zu reconnections",
-                  arguments.sensor.c_str(), scans, elapsed > 0 ? scans / elapsed : 0.0,
+    show_progress(console, arguments.sensor, scans, monotonic_seconds() - start,
                   source.statistics().lost_links);
-    console.status(text);
   }
   source.close();
   if (scans == 0) {
