@@ -4,26 +4,12 @@
 // same device stream (ROBOTLASER1 lines: start angle, angular step, maximum range, readings with
 // 0 for no echo, time stamp): the first scans of both are the same scans.
 // Usage: node decode_record.mjs RECORD.mcap RECORD.clf
-import { McapIndexedReader, McapStreamReader } from "@mcap/core";
-import { parse } from "@foxglove/rosmsg";
-import { MessageReader } from "@foxglove/rosmsg2-serialization";
-import { decompress } from "fzstd";
+import { Checks, decodeMcap } from "./mcap_decoding.mjs";
 import fs from "node:fs";
 
 const [mcapPath, clfPath] = process.argv.slice(2);
-const decompressHandlers = {
-  zstd: (buffer, size) => decompress(buffer, new Uint8Array(Number(size))),
-};
-let passed = 0;
-let failed = 0;
-function check(ok, what) {
-  if (ok) {
-    passed++;
-  } else {
-    failed++;
-    if (failed <= 20) console.error(`FAIL: ${what}`);
-  }
-}
+const checks = new Checks();
+const check = (ok, what) => checks.check(ok, what);
 
 // ROBOTLASER1 type start_angle fov step max_range accuracy remission_mode N r1..rN
 // M m1..mM laser_x laser_y laser_theta robot_x robot_y robot_theta tv rv forward side
@@ -46,51 +32,8 @@ function clfScans(path) {
   return scans;
 }
 
-const bytes = new Uint8Array(fs.readFileSync(mcapPath));
-const stream = new McapStreamReader({ validateCrcs: true, decompressHandlers });
-stream.append(bytes);
-const schemas = new Map();
-const readers = new Map();
-const scans = [];
-let total = 0;
-let record;
-while ((record = stream.nextRecord())) {
-  if (record.type === "Schema") schemas.set(record.id, record);
-  if (record.type === "Channel") {
-    const schema = schemas.get(record.schemaId);
-    check(schema?.encoding === "ros2msg", `channel ${record.topic}: ros2msg schema`);
-    check(record.messageEncoding === "cdr", `channel ${record.topic}: cdr messages`);
-    const definition = parse(new TextDecoder().decode(schema.data), { ros2: true });
-    readers.set(record.id, { topic: record.topic, reader: new MessageReader(definition) });
-  }
-  if (record.type === "Message") {
-    const { topic, reader } = readers.get(record.channelId);
-    let message;
-    try {
-      message = reader.readMessage(record.data);
-    } catch (error) {
-      check(false, `${topic} message ${record.sequence} decodes: ${error}`);
-      continue;
-    }
-    check(!reader.lastReadHadTrailingBytes(), `${topic} message ${record.sequence}: no bytes left`);
-    total++;
-    if (topic === "/scan") scans.push(message);
-  }
-}
-check(stream.done(), "the stream reader reached the footer (the file was closed)");
-
-const indexed = await McapIndexedReader.Initialize({
-  readable: {
-    size: async () => BigInt(bytes.byteLength),
-    read: async (offset, length) => bytes.subarray(Number(offset), Number(offset + length)),
-  },
-  decompressHandlers,
-});
-let indexedCount = 0;
-for await (const message of indexed.readMessages({ validateCrcs: true })) indexedCount++;
-check(indexedCount === total, `indexed reading gives ${indexedCount} messages, streamed ${total}`);
-check(indexed.statistics?.messageCount === BigInt(total), "statistics count every message");
-
+const messages = await decodeMcap(new Uint8Array(fs.readFileSync(mcapPath)), checks);
+const scans = messages.get("/scan") ?? [];
 const carmen = clfScans(clfPath);
 check(carmen.length > 0, "scans in the CARMEN log");
 check(scans.length >= carmen.length, `${scans.length} /scan messages, ${carmen.length} CARMEN scans`);
@@ -115,5 +58,4 @@ for (let i = 0; i < Math.min(carmen.length, scans.length); i++) {
   }
 }
 console.log(`${scans.length} /scan messages decoded, the first ${carmen.length} as in the CARMEN log`);
-console.log(`${passed} passed, ${failed} failed`);
-process.exit(failed === 0 ? 0 : 1);
+checks.finish();
