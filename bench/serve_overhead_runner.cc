@@ -1,10 +1,13 @@
 // serve_overhead_runner --command slam|headslam --log LASER.log [--imu IMU.log] [--no-odometry]
-// [--particles N] [--repeats 3]: what a live page costs the estimator. Runs the job on the log
+// [--method graph|filter (slam; default graph)] [--particles N] [--repeats 3]: what a live page
+// costs the estimator. Runs the job on the log
 // (one filter thread) without --serve, with the live server but no page, and with a page
 // attached (an HTTP client reading /events the way the browser does), alternating, and prints
 // per run the CPU time of the estimator's thread, the CPU time of the whole process (the
 // server's encoding included) and the wall time. CPU times are what a shared machine can
-// measure; wall time only means something on an idle one.
+// measure; wall time only means something on an idle one. The graph method's page costs its
+// estimator thread (node insertion, map rebuilds); its back end's solver threads count in the
+// process's CPU only.
 #include <sys/resource.h>
 #include <time.h>
 
@@ -56,6 +59,7 @@ struct Job {
   std::string log;
   std::string imu;
   bool no_odometry = false;
+  std::string method = "graph";
   std::size_t particles = 0;  // 0: the job's default
 };
 
@@ -66,6 +70,8 @@ laserslam::OccupancyGrid run_job(const Job& job, laserslam::LiveFeed* feed) {
     options.slam.threads = 1;
     if (job.particles > 0) options.slam.particles = job.particles;
     if (job.no_odometry) options.slam.motion_source = laserslam::MotionSource::kNone;
+    options.method =
+        job.method == "filter" ? laserslam::SlamMethod::kFilter : laserslam::SlamMethod::kGraph;
     const std::string& log = job.log;
     return laserslam::run_slam_job([&log] { return laserslam::open_log(log); }, options,
                                    std::nullopt, {}, feed)
@@ -138,14 +144,18 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--command") == 0) job.command = argv[i + 1];
     if (std::strcmp(argv[i], "--log") == 0) job.log = argv[i + 1];
     if (std::strcmp(argv[i], "--imu") == 0) job.imu = argv[i + 1];
+    if (std::strcmp(argv[i], "--method") == 0) job.method = argv[i + 1];
     if (std::strcmp(argv[i], "--particles") == 0) job.particles = std::stoul(argv[i + 1]);
     if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::atoi(argv[i + 1]);
   }
-  const bool known = job.command == "slam" || (job.command == "headslam" && !job.imu.empty());
+  const bool known =
+      (job.command == "slam" && (job.method == "graph" || job.method == "filter")) ||
+      (job.command == "headslam" && !job.imu.empty());
   if (job.log.empty() || !known || repeats < 1) {
     std::fprintf(stderr,
                  "usage: serve_overhead_runner [--command slam|headslam] --log LASER.log "
-                 "[--imu IMU.log (headslam)] [--no-odometry] [--particles N] [--repeats N]\n");
+                 "[--imu IMU.log (headslam)] [--no-odometry] [--method graph|filter (slam)] "
+                 "[--particles N] [--repeats N]\n");
     return 2;
   }
   const char* names[] = {"no --serve", "--serve, no page", "--serve, page attached"};

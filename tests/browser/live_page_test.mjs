@@ -1,5 +1,8 @@
 // A live `--serve` run watched by chromium: the page's pose is updated at least 5 times a second
-// while the job runs, and the map the page ends with is map.pgm, cell for cell.
+// while the job runs, and the map the page ends with is map.pgm, cell for cell. For slam (the
+// graph method, the default) also what the page showed while the job ran, against the
+// simulator's truth: the trajectory and the map on the true walls; and the page's trajectory at
+// the end is trajectory.tum.
 // Usage: node live_page_test.mjs --cli build/bin/laserslam --work DIR [--command headslam]
 import { existsSync, mkdirSync, readFileSync } from 'node:fs';
 import { spawn } from 'node:child_process';
@@ -20,9 +23,9 @@ if (command === 'navigate') {
 } else {
   await run(cli, ['sim', '--scenario', 'corridor-open', '--out', sim, '--seed', '1']);
   args = command === 'slam'
-    // A walk: no wheels. The particle filter publishes after every scan; the graph method
-    // (the default) shows its map at the end only.
-    ? ['slam', '--log', join(sim, 'laser.log'), '--out', out, '--no-odometry', '--method', 'filter']
+    // A walk: no wheels. The default method (graph); the particle filter's page is
+    // RbpfLivePublisher's, which headslam's run tests.
+    ? ['slam', '--log', join(sim, 'laser.log'), '--out', out, '--no-odometry']
     : ['headslam', '--log', join(sim, 'laser.log'), '--imu', join(sim, 'imu.log'), '--out', out];
 }
 // The page can update the pose only as often as the estimator moves it: an RBPF moves at its
@@ -30,10 +33,7 @@ if (command === 'navigate') {
 // 30 particles give fewer than 5 updates a second. Few particles keep the estimator fast, so that
 // what is measured is the serving path, not the filter's speed; 20 updates a second at most
 // (the default is 10) keeps bursts of poses from falling under 5 a second by jitter alone.
-// slam without odometry runs the corridor walk in under a second with 4 particles (10 pose
-// updates: too few to measure a rate); 12 keep it running for more than ten.
-const particles = command === 'slam' ? '12' : '4';
-if (command !== 'navigate') args.push('--particles', argument('particles', particles));
+if (command === 'headslam') args.push('--particles', argument('particles', '4'));
 const job = spawn(cli, [...args, '--quiet', '--serve', '0', '--serve-wait', '--serve-rate', '20'], { stdio: ['ignore', 'pipe', 'pipe'] });
 let stderr = '';
 const url = await new Promise((resolveUrl, reject) => {
@@ -70,6 +70,7 @@ if (!existsSync(join(out, 'map.pgm'))) {
 }
 const pgm = readPgm(join(out, 'map.pgm'));
 const yaml = readMapYaml(join(out, 'map.yaml'));
+if (command === 'slam') await checkWhileRunning(page, sim, out, pgm, yaml);
 const x0 = Math.round(yaml.originX / yaml.resolution);
 const y0 = Math.round(yaml.originY / yaml.resolution);
 const cells = await page.evaluate(([x, y, w, h]) => window.laserslamReport.live.exportCells(x, y, w, h), [x0, y0, pgm.width, pgm.height]);
@@ -87,3 +88,72 @@ for (let i = 0; i < cells.length; i += 1) {
 check(occupied > 100 && differ === 0, `the page's final map equals map.pgm (${pgm.width}×${pgm.height}, ${occupied} occupied, ${differ} cells differ)`);
 if (differ && process.exitCode === undefined) fail('maps differ');
 await browser.close();
+
+// The TUM file's poses as [t, x, y].
+function tum(path) {
+  return readFileSync(path, 'utf8').split('\n').filter((l) => l.trim() && !l.startsWith('#')).map((l) => l.trim().split(/\s+/).map(Number).slice(0, 3));
+}
+
+// The rotation and translation that put `from` onto `to` (2D, least squares, Horn's closed form).
+function fit(from, to) {
+  const n = from.length;
+  const mean = (v, k) => v.reduce((s, p) => s + p[k], 0) / n;
+  const [fx, fy, tx, ty] = [mean(from, 0), mean(from, 1), mean(to, 0), mean(to, 1)];
+  let sxx = 0; let sxy = 0; let syx = 0; let syy = 0;
+  for (let i = 0; i < n; i += 1) {
+    const [ax, ay, bx, by] = [from[i][0] - fx, from[i][1] - fy, to[i][0] - tx, to[i][1] - ty];
+    sxx += ax * bx; sxy += ax * by; syx += ay * bx; syy += ay * by;
+  }
+  const angle = Math.atan2(sxy - syx, sxx + syy);
+  const [c, s] = [Math.cos(angle), Math.sin(angle)];
+  return (p) => [c * (p[0] - fx) - s * (p[1] - fy) + tx, s * (p[0] - fx) + c * (p[1] - fy) + ty];
+}
+
+// The graph method's page while the job ran (the frames before its result), against the
+// simulator: the true path (truth.tum, one pose per scan) and the true walls (world_map.pgm).
+async function checkWhileRunning(page, sim, out, pgm, yaml) {
+  const truth = tum(join(sim, 'truth.tum'));
+  const final = tum(join(out, 'trajectory.tum'));
+  const shown = await page.evaluate(() => { const l = window.laserslamReport.live; return { before: l.beforeFinal.trajectory, end: { t: l.trajectory.t, x: l.trajectory.x, y: l.trajectory.y } }; });
+  // At the end the page draws the job's trajectory, trajectory.tum (to the page's 0.1 mm).
+  const endError = Math.max(...final.map((p, i) => Math.hypot(shown.end.x[i] - p[1], shown.end.y[i] - p[2])));
+  check(shown.end.x.length === final.length && endError <= 2e-4, `the page's trajectory at the end is trajectory.tum (${shown.end.x.length} of ${final.length} poses, ${endError.toFixed(5)} m apart at most)`);
+  // While running it drew every scan up to its last frame, each where the graph had it then:
+  // within 5 cm (a cell) of the true path after the best rigid alignment. The simulated laser's
+  // 1 cm noise on a corridor with doors leaves the front end a few cm off truth at most.
+  const before = shown.before;
+  const byTime = new Map(truth.map((p) => [p[0].toFixed(3), p]));
+  const pairs = before.t.map((t, i) => [[before.x[i], before.y[i]], byTime.get(t.toFixed(3))]).filter((p) => p[1]);
+  check(before.t.length >= 0.8 * truth.length && pairs.length === before.t.length, `the page drew ${before.t.length} of ${truth.length} scans' poses while the job ran, each at a true scan time`);
+  const toTruth = fit(pairs.map((p) => p[0]), pairs.map((p) => [p[1][1], p[1][2]]));
+  const rms = Math.sqrt(pairs.reduce((s, [e, t]) => { const q = toTruth(e); return s + (q[0] - t[1]) ** 2 + (q[1] - t[2]) ** 2; }, 0) / pairs.length);
+  check(rms <= 0.05, `the page's trajectory while running is within a cell of the true path (RMS ${rms.toFixed(4)} m after alignment)`);
+  // The map it showed then: its walls are the world's. Each occupied cell, moved into the world
+  // by the final trajectory's alignment to truth, lies within two cells (10 cm: a cell each way
+  // for the map's and the world's quantisation) of a true wall.
+  const world = readPgm(join(sim, 'world_map.pgm'));
+  const worldYaml = readMapYaml(join(sim, 'world_map.yaml'));
+  const mapToWorld = fit(final.map((p) => [p[1], p[2]]), truth.map((p) => [p[1], p[2]]));
+  const wallNear = (w) => {
+    const col = Math.floor((w[0] - worldYaml.originX) / worldYaml.resolution);
+    const row = world.height - 1 - Math.floor((w[1] - worldYaml.originY) / worldYaml.resolution);
+    for (let dr = -2; dr <= 2; dr += 1) for (let dc = -2; dc <= 2; dc += 1) {
+      const [r, c] = [row + dr, col + dc];
+      if (r >= 0 && c >= 0 && r < world.height && c < world.width && world.pixels[r * world.width + c] === 0) return true;
+    }
+    return false;
+  };
+  const margin = 40;
+  const [x0, y0] = [Math.round(yaml.originX / yaml.resolution) - margin, Math.round(yaml.originY / yaml.resolution) - margin];
+  const [w, h] = [pgm.width + 2 * margin, pgm.height + 2 * margin];
+  const cells = await page.evaluate(([x, y, cw, ch]) => window.laserslamReport.live.exportCells(x, y, cw, ch, true), [x0, y0, w, h]);
+  let occupied = 0; let onWalls = 0; let known = 0;
+  for (let i = 0; i < cells.length; i += 1) {
+    if (cells[i] !== 0) known += 1;
+    if (cells[i] !== 2) continue;
+    occupied += 1;
+    const center = [(x0 + (i % w) + 0.5) * yaml.resolution, (y0 + h - 1 - Math.floor(i / w) + 0.5) * yaml.resolution];
+    if (wallNear(mapToWorld(center))) onWalls += 1;
+  }
+  check(occupied > 100 && onWalls === occupied, `the map the page showed while running lies on the true walls (${onWalls} of ${occupied} occupied cells within 10 cm of one, ${known} cells known)`);
+}

@@ -119,6 +119,61 @@ TEST(LiveFeed, MergesThePosesOfAFrameTheServerHasNotTaken) {
   EXPECT_FALSE(feed.wait_frame(std::chrono::milliseconds(1)));
 }
 
+TEST(LiveFeed, AFrameThatReplacesThePosesDropsThoseNotTakenAndStaysAReplacement) {
+  // A back end moved the past: the whole trajectory supersedes the poses still waiting, and a
+  // frame after it (before the server took it) adds to that trajectory.
+  LiveFeed feed(0.0);
+  feed.record_pose({1.0, Pose2()});
+  feed.offer(LiveFrame{});
+  feed.record_pose({2.0, Pose2()});
+  LiveFrame whole;
+  whole.poses = {{1.0, Pose2(0.5, 0.0, 0.0)}, {2.0, Pose2(1.0, 0.0, 0.0)}};
+  whole.replaces_poses = true;
+  whole.loop_closures.push_back({"loop_closure", 2.0, Pose2(), Pose2(), "", 1.0, true});
+  feed.offer(std::move(whole));
+  feed.record_pose({3.0, Pose2()});
+  feed.offer(LiveFrame{});
+  const std::optional<LiveFrame> frame = feed.wait_frame(std::chrono::milliseconds(10));
+  ASSERT_TRUE(frame);
+  EXPECT_TRUE(frame->replaces_poses);
+  ASSERT_EQ(frame->poses.size(), 3U);
+  EXPECT_EQ(frame->poses[0].pose.x(), 0.5);
+  EXPECT_EQ(frame->poses[2].timestamp_s, 3.0);
+  EXPECT_EQ(frame->loop_closures.size(), 1U);  // kept from the superseded frame
+}
+
+TEST(LiveServer, TellsThePageToRedrawTheTrajectoryAndSendsTheLoopClosures) {
+  LiveFeed feed(0.0);
+  LiveServer server(feed, "test", "127.0.0.1", 0);
+  std::vector<nlohmann::json> events;
+  std::thread page([&] { events = read_events(server.port()); });
+  ASSERT_TRUE(server.wait_for_page(std::chrono::seconds(10)));
+  feed.record_pose({1.0, Pose2()});
+  feed.record_pose({2.0, Pose2()});
+  feed.offer(LiveFrame{});
+  for (int i = 0; i < 200 && events.empty(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  LiveFrame whole;
+  whole.poses = {{1.0, Pose2(0.5, 0.0, 0.0)}, {2.0, Pose2(1.0, 0.0, 0.0)}};
+  whole.replaces_poses = true;
+  whole.loop_closures.push_back(
+      {"loop_closure", 2.0, Pose2(1.0, 0.0, 0.0), Pose2(1.1, 0.0, 0.0), "", 0.2, false});
+  feed.finish(std::move(whole));
+  server.drain(std::chrono::seconds(10));
+  page.join();
+  ASSERT_GE(events.size(), 2U);
+  EXPECT_FALSE(events.front().contains("poses_reset"));
+  const nlohmann::json& last = events.back();
+  EXPECT_TRUE(last["poses_reset"].get<bool>());
+  ASSERT_EQ(last["poses"].size(), 2U);
+  EXPECT_EQ(last["poses"][0][1], 0.5);
+  ASSERT_EQ(last["loop_closures"].size(), 1U);
+  EXPECT_EQ(last["loop_closures"][0]["kind"], "loop_closure");
+  EXPECT_EQ(last["loop_closures"][0]["matched"][0], 1.1);
+  EXPECT_FALSE(last["loop_closures"][0]["accepted"].get<bool>());
+}
+
 TEST(LiveFeed, IsDueOncePerPeriod) {
   LiveFeed feed(3600.0);
   EXPECT_TRUE(feed.due());

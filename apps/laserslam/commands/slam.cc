@@ -6,6 +6,7 @@
 #include "laserslam/io/atomic_file.h"
 #include "laserslam/io/log_source.h"
 #include "laserslam/pipelines/outputs/live_frames.h"
+#include "laserslam/pipelines/outputs/run_report.h"
 #include "laserslam/pipelines/outputs/run_recording.h"
 #include "laserslam/pipelines/slam/slam_job.h"
 #include "live_slam.h"
@@ -85,7 +86,9 @@ void run_slam_on_log(const SlamArguments& arguments, const SlamJobOptions& optio
                   KnownPoseMapperOptions{options.slam.grid, options.slam.range_data,
                                          options.slam.sensor_model}},
                  options.run_mcap);
-  live_page.finish(final_frame(result.trajectory, result.state.grid, options.map_export));
+  LiveFrame last = final_frame(result.trajectory, result.state.grid, options.map_export);
+  last.loop_closures = loop_closure_events(result.loop_closure_marks);
+  live_page.finish(std::move(last));
   if (!arguments.quiet) {
     std::printf("%zu scans, %zu graph nodes, %zu loop closures, %.1f s; outputs in %s\n",
                 result.scans, result.graph.nodes, result.graph.closures_taken,

@@ -17,22 +17,33 @@ bool LiveFeed::due() const {
 
 void LiveFeed::hand_over(LiveFrame frame) {
   std::vector<StampedPose2> poses;
-  if (pending_) poses = std::move(pending_->poses);  // the server has not taken them yet
-  poses.insert(poses.end(), recorded_.begin(), recorded_.end());
-  poses.insert(poses.end(), frame.poses.begin(), frame.poses.end());
+  if (frame.replaces_poses) {
+    poses = std::move(frame.poses);  // the whole trajectory: the recorded poses are in it
+  } else {
+    if (pending_) {  // the server has not taken them yet
+      poses = std::move(pending_->poses);
+      frame.replaces_poses = pending_->replaces_poses;
+    }
+    poses.insert(poses.end(), recorded_.begin(), recorded_.end());
+    poses.insert(poses.end(), frame.poses.begin(), frame.poses.end());
+  }
+  if (pending_ && frame.loop_closures.empty()) {
+    frame.loop_closures = std::move(pending_->loop_closures);
+  }
   recorded_.clear();
   frame.poses = std::move(poses);
   pending_ = std::move(frame);
 }
 
-void LiveFeed::offer(LiveFrame frame) {
+bool LiveFeed::offer(LiveFrame frame) {
   last_offer_ = std::chrono::steady_clock::now();
   ++offered_;
   std::unique_lock lock(mutex_, std::try_to_lock);
-  if (!lock.owns_lock()) return;  // the server is taking a frame: try again next time
+  if (!lock.owns_lock()) return false;  // the server is taking a frame: try again next time
   hand_over(std::move(frame));
   lock.unlock();
   ready_.notify_all();
+  return true;
 }
 
 void LiveFeed::finish(LiveFrame frame) {

@@ -11,6 +11,7 @@
 #include "laserslam/geometry/trajectory.h"
 #include "laserslam/grid/map_export.h"
 #include "laserslam/grid/occupancy_grid.h"
+#include "laserslam/report/report_data.h"
 
 namespace laserslam {
 
@@ -21,9 +22,15 @@ struct LiveFrame {
   double timestamp_s = 0.0;
   std::optional<Pose2> pose;
   std::vector<StampedPose2> poses;         // every pose since the previous frame
+  // The poses are the whole trajectory anew (a back end moved the past): the page forgets the
+  // ones it had.
+  bool replaces_poses = false;
   std::vector<Eigen::Vector3d> particles;  // x, y, weight
   std::vector<Eigen::Vector2d> path;       // the plan being followed
   std::vector<Eigen::Vector2d> landmarks;
+  // Every loop closure so far ("loop_closure" events, as report.html draws them); empty: the
+  // page keeps the ones it has.
+  std::vector<ReportEvent> loop_closures;
   std::shared_ptr<const OccupancyGrid> map;  // a copy: the estimator goes on with its own
   MapExportOptions map_export;               // the thresholds the page classifies cells by
   bool final = false;                        // the job's result: the last frame
@@ -37,12 +44,14 @@ class LiveFeed {
  public:
   explicit LiveFeed(double min_period_s = 0.1);
 
-  // Estimator side (one thread). Every pose the page should draw; kept until a frame goes.
+  // Estimator side (one thread). Every pose the page should draw; kept until a frame goes (or
+  // a frame that replaces the poses makes them moot).
   void record_pose(const StampedPose2& pose);
   // Whether a frame is wanted now (cheap: a clock read).
   bool due() const;
-  // Hands the frame (with the recorded poses) to the server unless it is busy right now.
-  void offer(LiveFrame frame);
+  // Hands the frame (with the recorded poses) to the server unless it is busy right now;
+  // false: it was, and the frame is dropped (the recorded poses wait for the next).
+  bool offer(LiveFrame frame);
   // The job's last frame (waits for the server's lock: the run is over).
   void finish(LiveFrame frame);
   // Frames offered so far (handed over or superseded): what the estimator paid for.

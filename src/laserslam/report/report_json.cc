@@ -114,15 +114,6 @@ nlohmann::json series_json(const ReportSeries& series) {
           {"lines", lines}};
 }
 
-nlohmann::json event_json(const ReportEvent& event) {
-  return {{"kind", event.kind},
-          {"t", rounded(event.timestamp_s, 6)},
-          {"pose", pose_json(event.pose)},
-          {"matched", pose_json(event.matched_pose)},
-          {"label", event.label},
-          {"weight", event.weight ? nlohmann::json(rounded(*event.weight, 4)) : nullptr},
-          {"accepted", event.accepted}};
-}
 
 nlohmann::json image_json(const std::pair<std::string, RgbImage>& image) {
   return {{"caption", image.first}, {"png", base64_encode(encode_png(image.second))}};
@@ -153,9 +144,19 @@ nlohmann::json report_json(const RunReport& run) {
           {"shapes", list_json(run.shapes, shapes_json)},
           {"metrics", metrics_json(run.metrics)},
           {"series", list_json(run.series, series_json)},
-          {"events", list_json(run.events, event_json)},
+          {"events", list_json(run.events, report_event_json)},
           {"images", list_json(run.images, image_json)},
           {"notes", run.notes}};
+}
+
+nlohmann::json report_event_json(const ReportEvent& event) {
+  return {{"kind", event.kind},
+          {"t", rounded(event.timestamp_s, 6)},
+          {"pose", pose_json(event.pose)},
+          {"matched", pose_json(event.matched_pose)},
+          {"label", event.label},
+          {"weight", event.weight ? nlohmann::json(rounded(*event.weight, 4)) : nullptr},
+          {"accepted", event.accepted}};
 }
 
 }  // namespace laserslam

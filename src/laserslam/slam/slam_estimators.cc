@@ -1,39 +1,10 @@
 #include "laserslam/slam/slam_estimators.h"
 
 #include "laserslam/common/error.h"
+#include "laserslam/slam/graph/scans_on_nodes.h"
 
 namespace laserslam {
 namespace {
-
-// Where each scan lies relative to the last node at or before it (in the local frame), so that
-// every scan follows its node when the back end moves the nodes.
-class ScansOnNodes {
- public:
-  void add(double timestamp_s, const LocalScan& scan, std::size_t node_count) {
-    if (scan.node) anchor_ = scan.local_pose;
-    records_.push_back({timestamp_s, node_count - 1, Pose2::between(anchor_, scan.local_pose)});
-    if (scan.node) node_scans_.push_back(records_.size() - 1);
-  }
-  Trajectory resolve(const GraphSlam& graph) const {
-    Trajectory trajectory;
-    trajectory.reserve(records_.size());
-    for (const Record& record : records_) {
-      trajectory.push_back({record.timestamp_s, graph.node_pose(record.node) * record.offset});
-    }
-    return trajectory;
-  }
-  const std::vector<std::size_t>& node_scans() const { return node_scans_; }
-
- private:
-  struct Record {
-    double timestamp_s = 0.0;
-    std::size_t node = 0;
-    Pose2 offset;
-  };
-  std::vector<Record> records_;
-  std::vector<std::size_t> node_scans_;
-  Pose2 anchor_;
-};
 
 void report(const ProgressCallback& progress, std::size_t scans, const MeasurementSource& source) {
   if (progress && scans % 16 == 0) progress({scans, 0, source.fraction_consumed()});
@@ -125,6 +96,7 @@ SlamEstimate run_graph_estimate(const SourceOpener& open, const SlamEstimatorSet
     estimate.front_end.push_back({item->scan->timestamp_s, local.local_pose});
     if (local.node) estimate.graph->add_node(std::move(*local.node));
     scans.add(item->scan->timestamp_s, local, estimate.graph->node_count());
+    if (setup.after_graph_scan) setup.after_graph_scan(*estimate.graph, scans);
     if (with_odometry && item->odometry) {
       estimate.odometry.push_back({item->scan->timestamp_s, *item->odometry});
       estimate.last_odometry = item->odometry;

@@ -13,6 +13,7 @@
 #include "laserslam/matching/matchable_map.h"
 #include "laserslam/slam/graph/graph_slam.h"
 #include "laserslam/slam/graph/local_slam.h"
+#include "laserslam/slam/graph/scans_on_nodes.h"
 #include "laserslam/slam/rbpf.h"
 #include "laserslam/slam/scan_stream.h"
 
@@ -55,6 +56,9 @@ struct SlamEstimatorSetup {
   ProgressCallback progress;
   // Called with the filter after every scan (a live page's frames, --serve); empty: nothing.
   std::function<void(const Rbpf& filter, double timestamp_s)> after_filter_scan;
+  // Called by the graph method after every scan with the graph and where the scans lie on its
+  // nodes (the newest last); empty: nothing.
+  std::function<void(const GraphSlam& graph, const ScansOnNodes& scans)> after_graph_scan;
 };
 
 // The particle filter over the log, then (when enabled) its best particle's path through the

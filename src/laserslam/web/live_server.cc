@@ -30,6 +30,7 @@ struct LiveState {
   bool final = false;
   std::map<TileKey, std::pair<std::uint64_t, nlohmann::json>> tiles;  // version, tile
   std::vector<nlohmann::json> poses;                                  // [t, x, y, theta]
+  std::uint64_t poses_epoch = 0;  // bumped when a frame replaced the poses
   nlohmann::json latest = nlohmann::json::object();  // t, pose, particles, path, landmarks
   nlohmann::json map_meta = nlohmann::json::object();
 };
@@ -38,6 +39,7 @@ struct LiveState {
 struct PageState {
   std::uint64_t sequence = 0;
   std::size_t poses = 0;
+  std::uint64_t poses_epoch = 0;
   std::map<TileKey, std::uint64_t> tiles;
   bool final_sent = false;
 };
@@ -103,6 +105,10 @@ struct LiveServer::Impl {
       particles.push_back({rounded(frame.particles[i].x()), rounded(frame.particles[i].y())});
     }
     const std::lock_guard lock(mutex);
+    if (frame.replaces_poses) {
+      state.poses.clear();
+      ++state.poses_epoch;
+    }
     for (const StampedPose2& p : frame.poses) {
       state.poses.push_back({rounded(p.timestamp_s, 6), rounded(p.pose.x()), rounded(p.pose.y()),
                              rounded(p.pose.theta(), 5)});
@@ -115,6 +121,13 @@ struct LiveServer::Impl {
     state.latest["particles"] = std::move(particles);
     state.latest["path"] = points_json(frame.path);
     state.latest["landmarks"] = points_json(frame.landmarks);
+    if (!frame.loop_closures.empty()) {
+      nlohmann::json closures = nlohmann::json::array();
+      for (const ReportEvent& closure : frame.loop_closures) {
+        closures.push_back(report_event_json(closure));
+      }
+      state.latest["loop_closures"] = std::move(closures);
+    }
     state.final = state.final || frame.final;
     ++state.sequence;
     changed.notify_all();
@@ -149,6 +162,11 @@ struct LiveServer::Impl {
     if (!tiles.empty()) {
       message["map"] = state.map_meta;
       message["map"]["tiles"] = std::move(tiles);
+    }
+    if (page_state.poses_epoch != state.poses_epoch) {  // the page redraws the trajectory
+      page_state.poses_epoch = state.poses_epoch;
+      page_state.poses = 0;
+      message["poses_reset"] = true;
     }
     message["poses"] = nlohmann::json(std::vector<nlohmann::json>(
         state.poses.begin() + static_cast<std::ptrdiff_t>(page_state.poses), state.poses.end()));

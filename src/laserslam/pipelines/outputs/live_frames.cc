@@ -1,6 +1,11 @@
 #include "laserslam/pipelines/outputs/live_frames.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+
+#include "laserslam/pipelines/outputs/loop_closure_mark.h"
+#include "laserslam/pipelines/outputs/run_report.h"
 
 namespace laserslam {
 namespace {
@@ -40,6 +45,51 @@ void RbpfLivePublisher::publish(LiveFeed& feed, const Rbpf& filter, double times
   feed.offer(std::move(frame));
 }
 
+GraphLivePublisher::GraphLivePublisher(GraphLiveOptions options, Clock clock)
+    : options_(options), clock_(std::move(clock)) {}
+
+double GraphLivePublisher::now_s() const {
+  if (clock_) return clock_();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+void GraphLivePublisher::rebuild(const GraphSlam& graph) {
+  const double start_s = now_s();
+  grid_ = graph.build_map();
+  inserted_nodes_ = graph.node_count();
+  solutions_ = graph.statistics().optimizations;
+  trajectory_moved_ = true;
+  ++rebuilds_;
+  const double end_s = now_s();
+  next_rebuild_s_ = end_s + std::max(options_.rebuild_min_period_s,
+                                     (end_s - start_s) / options_.rebuild_max_share);
+}
+
+void GraphLivePublisher::publish(LiveFeed& feed, const GraphSlam& graph,
+                                 const ScansOnNodes& scans, const MapExportOptions& map_export) {
+  const StampedPose2 pose = scans.latest(graph);
+  feed.record_pose(pose);
+  if (!grid_ || (graph.statistics().optimizations != solutions_ && now_s() >= next_rebuild_s_)) {
+    rebuild(graph);
+  }
+  for (; inserted_nodes_ < graph.node_count(); ++inserted_nodes_) {
+    graph.insert_node_scan(inserted_nodes_, *grid_);
+  }
+  if (!feed.due()) return;
+  LiveFrame frame;
+  frame.timestamp_s = pose.timestamp_s;
+  frame.pose = pose.pose;
+  frame.map = std::make_shared<const OccupancyGrid>(*grid_);
+  frame.map_export = map_export;
+  if (trajectory_moved_) {
+    frame.poses = scans.resolve(graph);
+    frame.replaces_poses = true;
+    frame.loop_closures = loop_closure_events(loop_closure_marks(graph));
+  }
+  if (feed.offer(std::move(frame))) trajectory_moved_ = false;
+}
+
 void publish_fastslam(LiveFeed& feed, const FastSlam& filter, const Pose2& estimate,
                       double timestamp_s, const std::vector<Eigen::Vector2d>& plan,
                       const OccupancyGrid& map) {
@@ -64,6 +114,8 @@ LiveFrame final_frame(const Trajectory& trajectory, const OccupancyGrid& map,
     frame.timestamp_s = trajectory.back().timestamp_s;
     frame.pose = trajectory.back().pose;
   }
+  frame.poses = trajectory;  // the job's result replaces what the page drew while it ran
+  frame.replaces_poses = true;
   frame.map = std::make_shared<const OccupancyGrid>(map);
   frame.map_export = map_export;
   return frame;

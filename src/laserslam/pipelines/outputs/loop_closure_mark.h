@@ -1,6 +1,9 @@
 #pragma once
 
+#include <vector>
+
 #include "laserslam/geometry/pose2.h"
+#include "laserslam/slam/graph/graph_slam.h"
 
 namespace laserslam {
 
@@ -20,5 +23,8 @@ struct LoopClosureMark {
   static constexpr double kDownWeightedBelow = 0.5;
   bool accepted() const { return weight >= kDownWeightedBelow; }
 };
+
+// The closures the back end took, where its current solution puts their nodes.
+std::vector<LoopClosureMark> loop_closure_marks(const GraphSlam& graph);
 
 }  // namespace laserslam

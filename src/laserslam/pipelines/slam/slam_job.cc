@@ -69,17 +69,6 @@ RbpfStart resume_start(const SlamJobOptions& options, const std::optional<SlamSt
   throw InputError(log, 0, "", "log holds no laser scans");
 }
 
-// The closures the back end took, where they put their nodes, for report.html.
-std::vector<LoopClosureMark> loop_closure_marks(const GraphSlam& graph) {
-  std::vector<LoopClosureMark> marks;
-  for (const LoopClosureEvent& closure : graph.loop_closures()) {
-    marks.push_back({closure.timestamp_s, graph.node_pose(closure.node),
-                     graph.submap_pose(closure.submap) * closure.relative, closure.weight,
-                     closure.score});
-  }
-  return marks;
-}
-
 // The estimate's scans as the map and the refinement read them; a resumed run's map lies under.
 RefinementInput refinement_input(const SlamEstimate& estimate, const SlamJobOptions& options,
                                  const std::optional<SlamState>& resume) {
@@ -196,6 +185,16 @@ std::function<void(const Rbpf&, double)> filter_live_publisher(LiveFeed* live,
   };
 }
 
+// The live page's frames from the graph after every scan (--serve); nothing without a page.
+std::function<void(const GraphSlam&, const ScansOnNodes&)> graph_live_publisher(
+    LiveFeed* live, const MapExportOptions& map_export) {
+  if (live == nullptr) return {};
+  auto publisher = std::make_shared<GraphLivePublisher>();
+  return [live, publisher, &map_export](const GraphSlam& graph, const ScansOnNodes& scans) {
+    publisher->publish(*live, graph, scans, map_export);
+  };
+}
+
 }  // namespace
 
 SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& options,
@@ -211,7 +210,8 @@ SlamJobResult run_slam_job(const SourceOpener& open, const SlamJobOptions& optio
       options.laser_sensor.empty() && resume ? resume->laser_sensor : options.laser_sensor,
       resume_start(options, resume),
       progress,
-      filter_live_publisher(live, options.map_export)};
+      filter_live_publisher(live, options.map_export),
+      graph_live_publisher(live, options.map_export)};
   SlamEstimate estimate = options.method == SlamMethod::kGraph
                               ? run_graph_estimate(open, setup)
                               : run_filter_estimate(open, std::move(setup));

@@ -741,8 +741,9 @@
     const view = new MapView(section);
     view.status.style.display = 'block';
     view.status.textContent = 'connecting…';
-    const live = (api.live = { frames: 0, poseTimes: [], done: false, lastPose: null, maxPlanPoints: 0, maxLandmarks: 0, view, tiles: new Map(), resolution: 0.05, meta: null });
+    const live = (api.live = { frames: 0, poseTimes: [], done: false, lastPose: null, maxPlanPoints: 0, maxLandmarks: 0, loopClosures: 0, view, tiles: new Map(), resolution: 0.05, meta: null });
     const trajectory = { name: 'estimate', t: [], x: [], y: [], theta: [] };
+    live.trajectory = trajectory;
     let path = new Path2D();
     const map = {
       name: 'map', visible: true, meta: { occupied_probability: 0.65, free_probability: 0.45 },
@@ -775,13 +776,22 @@
     const planned = { name: 'planned path', visible: true, points: [], draw(ctx, v) { if (!this.points.length) return 0; ctx.strokeStyle = '#008b8b'; ctx.lineWidth = 2 * v.ratio; ctx.setLineDash([6 * v.ratio, 4 * v.ratio]); ctx.beginPath(); this.points.forEach((p, i) => (i ? ctx.lineTo(v.toScreenX(p[0]), v.toScreenY(p[1])) : ctx.moveTo(v.toScreenX(p[0]), v.toScreenY(p[1])))); ctx.stroke(); return this.points.length; } };
     const landmarks = { name: 'landmarks', visible: true, points: [], draw(ctx, v) { ctx.strokeStyle = '#8a3ab9'; ctx.lineWidth = 1.5 * v.ratio; for (const p of this.points) { ctx.beginPath(); ctx.arc(v.toScreenX(p[0]), v.toScreenY(p[1]), 4 * v.ratio, 0, 2 * Math.PI); ctx.stroke(); } return this.points.length; } };
     const pose = { name: 'pose', visible: true, value: null, draw(ctx, v) { poseMarker(ctx, v, this.value, '#d01e1e', 10); return this.value ? 1 : 0; } };
-    for (const [layer, color] of [[estimate, ROLE_COLORS.estimate], [particles, '#e07b00'], [planned, '#008b8b'], [landmarks, '#8a3ab9'], [pose, '#d01e1e']]) {
+    // The graph method's loop closures so far, drawn as report.html draws them (each frame that
+    // carries them carries them all).
+    const closureLayers = [true, false].map((accepted) => ({
+      name: accepted ? 'loop closures' : 'loop closures (down-weighted)', visible: true, accepted, layer: null,
+      draw(ctx, v) { return this.layer ? this.layer.draw(ctx, v) : 0; },
+      nearest(sx, sy, v) { return this.layer ? this.layer.nearest(sx, sy, v) : null; },
+    }));
+    for (const [layer, color] of [[estimate, ROLE_COLORS.estimate], [particles, '#e07b00'], [planned, '#008b8b'], [landmarks, '#8a3ab9'], [closureLayers[0], CLOSURE_COLORS.accepted], [closureLayers[1], CLOSURE_COLORS.down], [pose, '#d01e1e']]) {
       view.layers.push(layer);
       layerToggle(toggles, view, layer, layer.name, color);
     }
     let fitted = false;
     let queue = Promise.resolve();
     const apply = async (frame) => {
+      // What the page showed while the job ran, kept for the tests when the result arrives.
+      if (frame.final) live.beforeFinal = { tiles: new Map(live.tiles), trajectory: { t: trajectory.t.slice(), x: trajectory.x.slice(), y: trajectory.y.slice() }, pose: live.lastPose };
       if (frame.map) {
         live.resolution = frame.map.resolution_m;
         map.meta.occupied_probability = frame.map.occupied_probability;
@@ -789,6 +799,7 @@
         const decoded = await Promise.all(frame.map.tiles.map(async (t) => ({ x: t.x, y: t.y, bitmap: await decodePng(t.png) })));
         for (const tile of decoded) live.tiles.set(tile.x + ',' + tile.y, tile);
       }
+      if (frame.poses_reset) { path = new Path2D(); trajectory.t = []; trajectory.x = []; trajectory.y = []; trajectory.theta = []; }
       for (const p of frame.poses || []) {
         if (!trajectory.x.length) path.moveTo(p[1], p[2]);
         else path.lineTo(p[1], p[2]);
@@ -797,6 +808,10 @@
       if (frame.pose) { pose.value = frame.pose; live.lastPose = frame.pose; live.poseTimes.push(performance.now()); }
       if (frame.particles) particles.points = frame.particles;
       if (frame.path) { planned.points = frame.path; live.maxPlanPoints = Math.max(live.maxPlanPoints, frame.path.length); }
+      if (frame.loop_closures) {
+        for (const layer of closureLayers) layer.layer = loopClosureLayer(frame.loop_closures, layer.accepted);
+        live.loopClosures = frame.loop_closures.length;
+      }
       if (frame.landmarks) { landmarks.points = frame.landmarks; live.maxLandmarks = Math.max(live.maxLandmarks, frame.landmarks.length); }
       live.frames += 1;
       view.status.textContent = (frame.final ? 'finished' : 'running') + ' · t ' + (frame.t || 0).toFixed(1) + ' s · ' + live.frames + ' updates';
@@ -812,9 +827,11 @@
     };
     source.onerror = () => { if (!live.done) view.status.textContent = 'disconnected'; source.close(); };
     // Occupancy classes (0 unknown, 1 free, 2 occupied, 3 in between) of cells [x0, x0 + w) × [y0, y0 + h),
-    // row 0 = the top row (y0 + h - 1), as map.pgm holds them: for the tests.
-    live.exportCells = async (x0, y0, w, h) => {
+    // row 0 = the top row (y0 + h - 1), as map.pgm holds them; of the map shown last, or (beforeFinal) of
+    // the one shown just before the job's result: for the tests.
+    live.exportCells = async (x0, y0, w, h, beforeFinal) => {
       await queue;
+      const tiles = beforeFinal ? live.beforeFinal.tiles : live.tiles;
       const canvas = document.createElement('canvas');
       canvas.width = canvas.height = 64;
       const ctx = canvas.getContext('2d', { willReadFrequently: true });
@@ -825,7 +842,7 @@
         for (let col = 0; col < w; col += 1) {
           const cx = x0 + col;
           const key = (cx >> 6) + ',' + (cy >> 6);
-          const tile = live.tiles.get(key);
+          const tile = tiles.get(key);
           if (!tile) continue;
           if (!pixels.has(key)) { ctx.clearRect(0, 0, 64, 64); ctx.drawImage(tile.bitmap, 0, 0); pixels.set(key, ctx.getImageData(0, 0, 64, 64).data); }
           const data = pixels.get(key);

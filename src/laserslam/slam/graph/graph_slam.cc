@@ -224,6 +224,7 @@ class GraphSlam::Worker {
 GraphSlam::GraphSlam(const GraphSlamOptions& options, const ScanMapOptions& map)
     : options_(options),
       map_(map),
+      inserter_(map.sensor_model),
       odometry_(options.odometry),
       worker_(std::make_unique<Worker>(options, map)) {
   options_.validate();
@@ -354,14 +355,15 @@ void GraphSlam::finish() {
 }
 
 OccupancyGrid GraphSlam::build_map() const {
-  const ScanInserter inserter(map_.sensor_model);
   OccupancyGrid grid(map_.grid);
-  for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    const LaserScan& scan = nodes_[i]->scan;
-    inserter.insert(make_range_data(scan, poses_.nodes[i] * scan.laser_offset, map_.range_data),
-                    grid);
-  }
+  for (std::size_t i = 0; i < nodes_.size(); ++i) insert_node_scan(i, grid);
   return grid;
+}
+
+void GraphSlam::insert_node_scan(std::size_t node, OccupancyGrid& grid) const {
+  const LaserScan& scan = nodes_[node]->scan;
+  inserter_.insert(make_range_data(scan, poses_.nodes[node] * scan.laser_offset, map_.range_data),
+                   grid);
 }
 
 }  // namespace laserslam

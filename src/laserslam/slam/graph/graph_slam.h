@@ -7,6 +7,7 @@
 
 #include "laserslam/geometry/trajectory.h"
 #include "laserslam/grid/occupancy_grid.h"
+#include "laserslam/grid/scan_inserter.h"
 #include "laserslam/slam/graph/graph_constraints.h"
 #include "laserslam/slam/graph/local_slam.h"
 #include "laserslam/slam/graph/loop_closure.h"
@@ -115,6 +116,8 @@ class GraphSlam {
   const GraphSlamStatistics& statistics() const { return statistics_; }
   // The map of every node's scan at its global pose.
   OccupancyGrid build_map() const;
+  // One node's scan into `grid` at the node's global pose (a map kept up to date node by node).
+  void insert_node_scan(std::size_t node, OccupancyGrid& grid) const;
 
  private:
   struct SubmapRecord {
@@ -133,6 +136,7 @@ class GraphSlam {
 
   GraphSlamOptions options_;
   ScanMapOptions map_;
+  ScanInserter inserter_;
   MotionModel odometry_;
   std::vector<std::shared_ptr<const LocalNode>> nodes_;
   std::vector<SubmapRecord> submaps_;
