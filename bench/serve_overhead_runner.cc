@@ -148,9 +148,8 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--particles") == 0) job.particles = std::stoul(argv[i + 1]);
     if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::atoi(argv[i + 1]);
   }
-  const bool known =
-      (job.command == "slam" && (job.method == "graph" || job.method == "filter")) ||
-      (job.command == "headslam" && !job.imu.empty());
+  const bool known = (job.command == "slam" && (job.method == "graph" || job.method == "filter")) ||
+                     (job.command == "headslam" && !job.imu.empty());
   if (job.log.empty() || !known || repeats < 1) {
     std::fprintf(stderr,
                  "usage: serve_overhead_runner [--command slam|headslam] --log LASER.log "

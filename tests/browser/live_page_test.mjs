@@ -20,13 +20,16 @@ const out = join(work, command);
 let args;
 if (command === 'navigate') {
   args = ['navigate', '--scenario', 'wheelchair-outdoor', '--seed', '3', '--out', out];
+} else if (command === 'slam') {
+  // The default method (graph) on the wheelchair's 150 m block loop with wheel odometry, which
+  // it closes: scans at 2 Hz (379) and no refinement keep it to about 3 s of CPU. (The particle
+  // filter's page is RbpfLivePublisher's, which headslam's run tests; `slam` on the helmet walks
+  // without odometry or IMU is metres off truth, with either method.)
+  await run(cli, ['sim', '--scenario', 'wheelchair-outdoor', '--out', sim, '--seed', '1', '--set', 'laser.scan_rate_hz=2']);
+  args = ['slam', '--log', join(sim, 'laser.log'), '--out', out, '--set', 'refinement.enabled=false'];
 } else {
   await run(cli, ['sim', '--scenario', 'corridor-open', '--out', sim, '--seed', '1']);
-  args = command === 'slam'
-    // A walk: no wheels. The default method (graph); the particle filter's page is
-    // RbpfLivePublisher's, which headslam's run tests.
-    ? ['slam', '--log', join(sim, 'laser.log'), '--out', out, '--no-odometry']
-    : ['headslam', '--log', join(sim, 'laser.log'), '--imu', join(sim, 'imu.log'), '--out', out];
+  args = ['headslam', '--log', join(sim, 'laser.log'), '--imu', join(sim, 'imu.log'), '--out', out];
 }
 // The page can update the pose only as often as the estimator moves it: an RBPF moves at its
 // updates (every 0.5 m or so), each costing the particles' scan matching, and on a loaded machine
@@ -73,7 +76,7 @@ const yaml = readMapYaml(join(out, 'map.yaml'));
 if (command === 'slam') await checkWhileRunning(page, sim, out, pgm, yaml);
 const x0 = Math.round(yaml.originX / yaml.resolution);
 const y0 = Math.round(yaml.originY / yaml.resolution);
-const cells = await page.evaluate(([x, y, w, h]) => window.laserslamReport.live.exportCells(x, y, w, h), [x0, y0, pgm.width, pgm.height]);
+const cells = classes(await page.evaluate(([x, y, w, h]) => window.laserslamReport.live.exportCells(x, y, w, h), [x0, y0, pgm.width, pgm.height]));
 let differ = 0;
 let occupied = 0;
 for (let i = 0; i < cells.length; i += 1) {
@@ -88,6 +91,11 @@ for (let i = 0; i < cells.length; i += 1) {
 check(occupied > 100 && differ === 0, `the page's final map equals map.pgm (${pgm.width}×${pgm.height}, ${occupied} occupied, ${differ} cells differ)`);
 if (differ && process.exitCode === undefined) fail('maps differ');
 await browser.close();
+
+// The page's occupancy classes (exportCells: one digit per cell) as numbers.
+function classes(digits) {
+  return Uint8Array.from(digits, (c) => c.charCodeAt(0) - 48);
+}
 
 // The TUM file's poses as [t, x, y].
 function tum(path) {
@@ -114,20 +122,27 @@ function fit(from, to) {
 async function checkWhileRunning(page, sim, out, pgm, yaml) {
   const truth = tum(join(sim, 'truth.tum'));
   const final = tum(join(out, 'trajectory.tum'));
-  const shown = await page.evaluate(() => { const l = window.laserslamReport.live; return { before: l.beforeFinal.trajectory, end: { t: l.trajectory.t, x: l.trajectory.x, y: l.trajectory.y } }; });
+  const shown = await page.evaluate(() => { const l = window.laserslamReport.live; return { before: l.beforeFinal.trajectory, resets: l.beforeFinal.trajectoryResets, closuresBefore: l.beforeFinal.loopClosures, closures: l.loopClosures, end: { t: l.trajectory.t, x: l.trajectory.x, y: l.trajectory.y } }; });
+  const metrics = JSON.parse(readFileSync(join(out, 'metrics.json'), 'utf8'));
+  // The loop closures: some shown while running (the loop closes before the end), all at the end.
+  check(shown.closuresBefore > 0 && shown.closures === metrics.loop_closures, `the page showed ${shown.closuresBefore} loop closures while running and all ${metrics.loop_closures} at the end (${shown.closures})`);
+  // The back end's solutions moved the past while the page watched: it redrew the trajectory.
+  check(shown.resets >= 2, `the page redrew the trajectory from the solved graph while running (${shown.resets} times)`);
   // At the end the page draws the job's trajectory, trajectory.tum (to the page's 0.1 mm).
   const endError = Math.max(...final.map((p, i) => Math.hypot(shown.end.x[i] - p[1], shown.end.y[i] - p[2])));
   check(shown.end.x.length === final.length && endError <= 2e-4, `the page's trajectory at the end is trajectory.tum (${shown.end.x.length} of ${final.length} poses, ${endError.toFixed(5)} m apart at most)`);
   // While running it drew every scan up to its last frame, each where the graph had it then:
-  // within 5 cm (a cell) of the true path after the best rigid alignment. The simulated laser's
-  // 1 cm noise on a corridor with doors leaves the front end a few cm off truth at most.
+  // within 10 cm (two cells) of the true path after the best rigid alignment. Before the loop
+  // closes, the front end's drift over the 150 m loop (odometry 0.5 % scale, 1 cm/√m) is what
+  // separates the live path from truth; a page drawing the nodes' first poses, or a frame
+  // behind, is off by the drift the closures remove or by a scan's 0.4 m.
   const before = shown.before;
   const byTime = new Map(truth.map((p) => [p[0].toFixed(3), p]));
   const pairs = before.t.map((t, i) => [[before.x[i], before.y[i]], byTime.get(t.toFixed(3))]).filter((p) => p[1]);
-  check(before.t.length >= 0.8 * truth.length && pairs.length === before.t.length, `the page drew ${before.t.length} of ${truth.length} scans' poses while the job ran, each at a true scan time`);
+  check(before.t.length >= 0.9 * truth.length && pairs.length === before.t.length, `the page drew ${before.t.length} of ${truth.length} scans' poses while the job ran, each at a true scan time`);
   const toTruth = fit(pairs.map((p) => p[0]), pairs.map((p) => [p[1][1], p[1][2]]));
   const rms = Math.sqrt(pairs.reduce((s, [e, t]) => { const q = toTruth(e); return s + (q[0] - t[1]) ** 2 + (q[1] - t[2]) ** 2; }, 0) / pairs.length);
-  check(rms <= 0.05, `the page's trajectory while running is within a cell of the true path (RMS ${rms.toFixed(4)} m after alignment)`);
+  check(rms <= 0.1, `the page's trajectory while running is within two cells of the true path (RMS ${rms.toFixed(4)} m after alignment)`);
   // The map it showed then: its walls are the world's. Each occupied cell, moved into the world
   // by the final trajectory's alignment to truth, lies within two cells (10 cm: a cell each way
   // for the map's and the world's quantisation) of a true wall.
@@ -146,7 +161,7 @@ async function checkWhileRunning(page, sim, out, pgm, yaml) {
   const margin = 40;
   const [x0, y0] = [Math.round(yaml.originX / yaml.resolution) - margin, Math.round(yaml.originY / yaml.resolution) - margin];
   const [w, h] = [pgm.width + 2 * margin, pgm.height + 2 * margin];
-  const cells = await page.evaluate(([x, y, cw, ch]) => window.laserslamReport.live.exportCells(x, y, cw, ch, true), [x0, y0, w, h]);
+  const cells = classes(await page.evaluate(([x, y, cw, ch]) => window.laserslamReport.live.exportCells(x, y, cw, ch, true), [x0, y0, w, h]));
   let occupied = 0; let onWalls = 0; let known = 0;
   for (let i = 0; i < cells.length; i += 1) {
     if (cells[i] !== 0) known += 1;

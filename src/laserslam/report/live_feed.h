@@ -21,7 +21,7 @@ namespace laserslam {
 struct LiveFrame {
   double timestamp_s = 0.0;
   std::optional<Pose2> pose;
-  std::vector<StampedPose2> poses;         // every pose since the previous frame
+  std::vector<StampedPose2> poses;  // every pose since the previous frame
   // The poses are the whole trajectory anew (a back end moved the past): the page forgets the
   // ones it had.
   bool replaces_poses = false;

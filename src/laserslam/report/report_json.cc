@@ -114,7 +114,6 @@ nlohmann::json series_json(const ReportSeries& series) {
           {"lines", lines}};
 }
 
-
 nlohmann::json image_json(const std::pair<std::string, RgbImage>& image) {
   return {{"caption", image.first}, {"png", base64_encode(encode_png(image.second))}};
 }

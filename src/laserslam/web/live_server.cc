@@ -30,7 +30,7 @@ struct LiveState {
   bool final = false;
   std::map<TileKey, std::pair<std::uint64_t, nlohmann::json>> tiles;  // version, tile
   std::vector<nlohmann::json> poses;                                  // [t, x, y, theta]
-  std::uint64_t poses_epoch = 0;  // bumped when a frame replaced the poses
+  std::uint64_t poses_epoch = 0;                     // bumped when a frame replaced the poses
   nlohmann::json latest = nlohmann::json::object();  // t, pose, particles, path, landmarks
   nlohmann::json map_meta = nlohmann::json::object();
 };

@@ -16,8 +16,7 @@ std::size_t cells_differing(const OccupancyGrid& a, const OccupancyGrid& b) {
   const auto bb = b.known_bounds();
   if (!ab || !bb) return ab || bb ? 1 : 0;
   const Cell lo{std::min(ab->first.x, bb->first.x), std::min(ab->first.y, bb->first.y)};
-  const Cell hi{std::max(ab->second.x, bb->second.x),
-                std::max(ab->second.y, bb->second.y)};
+  const Cell hi{std::max(ab->second.x, bb->second.x), std::max(ab->second.y, bb->second.y)};
   std::size_t differing = 0;
   for (int y = lo.y; y <= hi.y; ++y) {
     for (int x = lo.x; x <= hi.x; ++x) differing += a.value({x, y}) != b.value({x, y});
@@ -39,7 +38,7 @@ std::size_t known_cells(const OccupancyGrid& grid) {
 // solutions are applied while it runs, with the publisher after every scan (as the slam job
 // wires it) and every frame taken off the feed.
 struct LiveRun {
-  std::vector<LiveFrame> frames;  // one per scan
+  std::vector<LiveFrame> frames;       // one per scan
   std::vector<std::size_t> solutions;  // the graph's applied solutions after each scan
   std::vector<std::size_t> rebuilds;   // the publisher's rebuilds after each scan
   // The graph's own map (every node at its current pose) after each scan that rebuilt.

@@ -50,8 +50,7 @@ GraphLivePublisher::GraphLivePublisher(GraphLiveOptions options, Clock clock)
 
 double GraphLivePublisher::now_s() const {
   if (clock_) return clock_();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 void GraphLivePublisher::rebuild(const GraphSlam& graph) {
@@ -66,8 +65,8 @@ void GraphLivePublisher::rebuild(const GraphSlam& graph) {
                                      (end_s - start_s) / options_.rebuild_max_share);
 }
 
-void GraphLivePublisher::publish(LiveFeed& feed, const GraphSlam& graph,
-                                 const ScansOnNodes& scans, const MapExportOptions& map_export) {
+void GraphLivePublisher::publish(LiveFeed& feed, const GraphSlam& graph, const ScansOnNodes& scans,
+                                 const MapExportOptions& map_export) {
   const StampedPose2 pose = scans.latest(graph);
   feed.record_pose(pose);
   if (!grid_ || (graph.statistics().optimizations != solutions_ && now_s() >= next_rebuild_s_)) {
@@ -85,9 +84,15 @@ void GraphLivePublisher::publish(LiveFeed& feed, const GraphSlam& graph,
   if (trajectory_moved_) {
     frame.poses = scans.resolve(graph);
     frame.replaces_poses = true;
+  }
+  const bool closures_new = graph.loop_closures().size() != closures_sent_;
+  if (trajectory_moved_ || closures_new) {
     frame.loop_closures = loop_closure_events(loop_closure_marks(graph));
   }
-  if (feed.offer(std::move(frame))) trajectory_moved_ = false;
+  if (feed.offer(std::move(frame))) {
+    trajectory_moved_ = false;
+    closures_sent_ = graph.loop_closures().size();
+  }
 }
 
 void publish_fastslam(LiveFeed& feed, const FastSlam& filter, const Pose2& estimate,

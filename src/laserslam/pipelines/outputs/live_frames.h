@@ -41,7 +41,8 @@ struct GraphLiveOptions {
 // slam_toolbox show the same). Each new node's scan goes into a live grid at its node's pose
 // as the graph has it then; when the back end applies a solution the grid is rebuilt from
 // every node at its solved pose (rate-limited by GraphLiveOptions) and the next frame carries
-// the whole trajectory anew, with the loop closures, as that solution places them.
+// the whole trajectory anew, with the loop closures, as that solution places them. New loop
+// closures go out with the next frame either way.
 class GraphLivePublisher {
  public:
   using Clock = std::function<double()>;  // seconds, monotonic; empty: std::chrono::steady_clock
@@ -63,6 +64,7 @@ class GraphLivePublisher {
   std::size_t solutions_ = 0;       // the graph's applied solutions grid_ follows
   std::size_t rebuilds_ = 0;
   double next_rebuild_s_ = -std::numeric_limits<double>::infinity();
+  std::size_t closures_sent_ = 0;
   bool trajectory_moved_ = false;  // since the last frame
 };
 

@@ -741,7 +741,7 @@
     const view = new MapView(section);
     view.status.style.display = 'block';
     view.status.textContent = 'connecting…';
-    const live = (api.live = { frames: 0, poseTimes: [], done: false, lastPose: null, maxPlanPoints: 0, maxLandmarks: 0, loopClosures: 0, view, tiles: new Map(), resolution: 0.05, meta: null });
+    const live = (api.live = { frames: 0, poseTimes: [], done: false, lastPose: null, maxPlanPoints: 0, maxLandmarks: 0, loopClosures: 0, trajectoryResets: 0, view, tiles: new Map(), resolution: 0.05, meta: null });
     const trajectory = { name: 'estimate', t: [], x: [], y: [], theta: [] };
     live.trajectory = trajectory;
     let path = new Path2D();
@@ -791,7 +791,7 @@
     let queue = Promise.resolve();
     const apply = async (frame) => {
       // What the page showed while the job ran, kept for the tests when the result arrives.
-      if (frame.final) live.beforeFinal = { tiles: new Map(live.tiles), trajectory: { t: trajectory.t.slice(), x: trajectory.x.slice(), y: trajectory.y.slice() }, pose: live.lastPose };
+      if (frame.final) live.beforeFinal = { tiles: new Map(live.tiles), trajectory: { t: trajectory.t.slice(), x: trajectory.x.slice(), y: trajectory.y.slice() }, pose: live.lastPose, loopClosures: live.loopClosures, trajectoryResets: live.trajectoryResets };
       if (frame.map) {
         live.resolution = frame.map.resolution_m;
         map.meta.occupied_probability = frame.map.occupied_probability;
@@ -799,7 +799,7 @@
         const decoded = await Promise.all(frame.map.tiles.map(async (t) => ({ x: t.x, y: t.y, bitmap: await decodePng(t.png) })));
         for (const tile of decoded) live.tiles.set(tile.x + ',' + tile.y, tile);
       }
-      if (frame.poses_reset) { path = new Path2D(); trajectory.t = []; trajectory.x = []; trajectory.y = []; trajectory.theta = []; }
+      if (frame.poses_reset) { live.trajectoryResets += 1; path = new Path2D(); trajectory.t = []; trajectory.x = []; trajectory.y = []; trajectory.theta = []; }
       for (const p of frame.poses || []) {
         if (!trajectory.x.length) path.moveTo(p[1], p[2]);
         else path.lineTo(p[1], p[2]);
@@ -826,34 +826,33 @@
       if (frame.final) source.close();
     };
     source.onerror = () => { if (!live.done) view.status.textContent = 'disconnected'; source.close(); };
-    // Occupancy classes (0 unknown, 1 free, 2 occupied, 3 in between) of cells [x0, x0 + w) × [y0, y0 + h),
+    // Occupancy classes ('0' unknown, '1' free, '2' occupied, '3' in between) of cells [x0, x0 + w) × [y0, y0 + h),
     // row 0 = the top row (y0 + h - 1), as map.pgm holds them; of the map shown last, or (beforeFinal) of
     // the one shown just before the job's result: for the tests.
     live.exportCells = async (x0, y0, w, h, beforeFinal) => {
       await queue;
-      const tiles = beforeFinal ? live.beforeFinal.tiles : live.tiles;
       const canvas = document.createElement('canvas');
       canvas.width = canvas.height = 64;
       const ctx = canvas.getContext('2d', { willReadFrequently: true });
-      const pixels = new Map();
       const out = new Uint8Array(w * h);
-      for (let row = 0; row < h; row += 1) {
-        const cy = y0 + h - 1 - row;
-        for (let col = 0; col < w; col += 1) {
-          const cx = x0 + col;
-          const key = (cx >> 6) + ',' + (cy >> 6);
-          const tile = tiles.get(key);
-          if (!tile) continue;
-          if (!pixels.has(key)) { ctx.clearRect(0, 0, 64, 64); ctx.drawImage(tile.bitmap, 0, 0); pixels.set(key, ctx.getImageData(0, 0, 64, 64).data); }
-          const data = pixels.get(key);
-          const i = 4 * ((63 - (cy & 63)) * 64 + (cx & 63));
-          const byte = cellByte([data[i], data[i + 1], data[i + 2]]);
-          if (byte === UNKNOWN) continue;
-          const p = byte / 254;
-          out[row * w + col] = p > map.meta.occupied_probability ? 2 : p < map.meta.free_probability ? 1 : 3;
+      for (const tile of (beforeFinal ? live.beforeFinal.tiles : live.tiles).values()) {
+        const [tx, ty] = [tile.x * 64, tile.y * 64];
+        if (tx >= x0 + w || ty >= y0 + h || tx + 64 <= x0 || ty + 64 <= y0) continue;
+        ctx.clearRect(0, 0, 64, 64);
+        ctx.drawImage(tile.bitmap, 0, 0);
+        const data = ctx.getImageData(0, 0, 64, 64).data;
+        for (let j = Math.max(0, y0 - ty); j < Math.min(64, y0 + h - ty); j += 1) {
+          for (let i = Math.max(0, x0 - tx); i < Math.min(64, x0 + w - tx); i += 1) {
+            const k = 4 * ((63 - j) * 64 + i);
+            const byte = cellByte([data[k], data[k + 1], data[k + 2]]);
+            if (byte === UNKNOWN) continue;
+            const p = byte / 254;
+            out[(y0 + h - 1 - ty - j) * w + tx + i - x0] = p > map.meta.occupied_probability ? 2 : p < map.meta.free_probability ? 1 : 3;
+          }
         }
       }
-      return Array.from(out);
+      // As a string of digits: a few MB of JSON numbers would cost the test more than the page.
+      return new TextDecoder().decode(out.map((c) => c + 48));
     };
   }
 
