@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <memory>
@@ -56,11 +57,15 @@ class LiveFeed {
   void finish(LiveFrame frame);
   // Frames offered so far (handed over or superseded): what the estimator paid for.
   std::size_t offered() const { return offered_; }
+  // Whether a page is watching (an estimator may skip work only a page needs while none is).
+  bool watched() const { return pages_.load(std::memory_order_relaxed) > 0; }
 
   // Server side: the newest frame once one is there (poses of superseded frames merged in), or
   // nullopt after `timeout`.
   std::optional<LiveFrame> wait_frame(std::chrono::milliseconds timeout);
   bool finished() const;
+  // The pages connected now.
+  void set_pages(std::size_t pages) { pages_.store(pages, std::memory_order_relaxed); }
 
  private:
   void hand_over(LiveFrame frame);  // with mutex_ held
@@ -69,6 +74,7 @@ class LiveFeed {
   std::chrono::steady_clock::time_point last_offer_;
   std::vector<StampedPose2> recorded_;  // estimator's thread only
   std::size_t offered_ = 0;             // estimator's thread only
+  std::atomic<std::size_t> pages_{0};
 
   mutable std::mutex mutex_;
   std::condition_variable ready_;

@@ -184,7 +184,7 @@ struct LiveServer::Impl {
   void stream(httplib::Response& response) {
     {
       const std::lock_guard lock(mutex);
-      ++pages;
+      feed.set_pages(++pages);
       changed.notify_all();
     }
     auto page_state = std::make_shared<PageState>();
@@ -200,7 +200,7 @@ struct LiveServer::Impl {
         },
         [this, page_state](bool) {
           const std::lock_guard lock(mutex);
-          --pages;
+          feed.set_pages(--pages);
           if (page_state->final_sent) --pages_with_final;
           changed.notify_all();
         });

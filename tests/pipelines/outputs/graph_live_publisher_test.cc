@@ -43,10 +43,12 @@ struct LiveRun {
   std::vector<std::size_t> rebuilds;   // the publisher's rebuilds after each scan
   // The graph's own map (every node at its current pose) after each scan that rebuilt.
   std::vector<std::optional<OccupancyGrid>> graph_maps;
-  Trajectory resolved;  // every scan through the graph at the end
+  Trajectory resolved;           // every scan through the graph at the end
+  OccupancyGrid last_node_scan;  // the last node's scan alone, at its pose
 };
 
-LiveRun run_live(GraphLivePublisher& publisher, const std::function<void()>& after_scan = {}) {
+LiveRun run_live(GraphLivePublisher& publisher, const std::function<void()>& after_scan = {},
+                 std::size_t pages = 1) {
   testing::DriveOptions drive;
   drive.step_m = 0.2;
   const testing::SyntheticLog log = testing::drive(testing::SyntheticWorld::office_loop(),
@@ -60,6 +62,7 @@ LiveRun run_live(GraphLivePublisher& publisher, const std::function<void()>& aft
   GraphSlam graph(back_end, map);
   ScansOnNodes scans;
   LiveFeed feed(0.0);  // every scan is due for a frame
+  feed.set_pages(pages);
   LiveRun run;
   for (const LaserScan& scan : log.scans) {
     LocalScan local = front_end.add_scan(scan, scan.odometry_pose);
@@ -76,6 +79,7 @@ LiveRun run_live(GraphLivePublisher& publisher, const std::function<void()>& aft
     if (after_scan) after_scan();
   }
   run.resolved = scans.resolve(graph);
+  graph.insert_node_scan(graph.node_count() - 1, run.last_node_scan);
   return run;
 }
 
@@ -121,11 +125,36 @@ TEST(GraphLivePublisher, WithoutTimePassingInsertsNodesButNeverRebuilds) {
   const LiveRun run = run_live(publisher);
   EXPECT_GT(run.solutions.back(), 2U);
   EXPECT_EQ(run.rebuilds.back(), 1U);  // the first scan's
-  // The map grew node by node all the same.
-  EXPECT_GT(known_cells(*run.frames.back().map), 2 * known_cells(*run.frames.front().map));
+  // The map grew node by node all the same: the last node's scan is in it.
+  const OccupancyGrid& shown = *run.frames.back().map;
+  const auto bounds = run.last_node_scan.known_bounds();
+  ASSERT_TRUE(bounds);
+  std::size_t missing = 0;
+  for (int y = bounds->first.y; y <= bounds->second.y; ++y) {
+    for (int x = bounds->first.x; x <= bounds->second.x; ++x) {
+      missing += run.last_node_scan.is_known({x, y}) && !shown.is_known({x, y});
+    }
+  }
+  EXPECT_EQ(missing, 0U);
+  EXPECT_GT(known_cells(shown), known_cells(*run.frames.front().map));
   for (std::size_t i = 1; i < run.frames.size(); ++i) {
     EXPECT_FALSE(run.frames[i].replaces_poses) << "scan " << i;
   }
+}
+
+TEST(GraphLivePublisher, WhileNoPageWatchesSendsThePosesOnlyAndKeepsNoMap) {
+  GraphLivePublisher publisher;
+  const LiveRun run = run_live(publisher, {}, 0);
+  EXPECT_EQ(publisher.rebuilds(), 0U);
+  std::size_t poses = 0;
+  for (const LiveFrame& frame : run.frames) {
+    EXPECT_FALSE(frame.map);
+    EXPECT_FALSE(frame.replaces_poses);
+    poses += frame.poses.size();
+  }
+  EXPECT_EQ(poses, run.resolved.size());
+  ASSERT_TRUE(run.frames.back().pose);
+  EXPECT_TRUE(run.frames.back().pose->is_approx(run.resolved.back().pose, 1e-12));
 }
 
 }  // namespace

@@ -69,16 +69,22 @@ void GraphLivePublisher::publish(LiveFeed& feed, const GraphSlam& graph, const S
                                  const MapExportOptions& map_export) {
   const StampedPose2 pose = scans.latest(graph);
   feed.record_pose(pose);
-  if (!grid_ || (graph.statistics().optimizations != solutions_ && now_s() >= next_rebuild_s_)) {
+  if (!feed.watched()) grid_.reset();  // no page: the map waits for one, which gets it rebuilt
+  if (feed.watched() &&
+      (!grid_ || (graph.statistics().optimizations != solutions_ && now_s() >= next_rebuild_s_))) {
     rebuild(graph);
   }
-  for (; inserted_nodes_ < graph.node_count(); ++inserted_nodes_) {
+  for (; grid_ && inserted_nodes_ < graph.node_count(); ++inserted_nodes_) {
     graph.insert_node_scan(inserted_nodes_, *grid_);
   }
   if (!feed.due()) return;
   LiveFrame frame;
   frame.timestamp_s = pose.timestamp_s;
   frame.pose = pose.pose;
+  if (!grid_) {  // the pose only
+    feed.offer(std::move(frame));
+    return;
+  }
   frame.map = std::make_shared<const OccupancyGrid>(*grid_);
   frame.map_export = map_export;
   if (trajectory_moved_) {

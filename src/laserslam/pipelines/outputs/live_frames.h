@@ -42,7 +42,8 @@ struct GraphLiveOptions {
 // as the graph has it then; when the back end applies a solution the grid is rebuilt from
 // every node at its solved pose (rate-limited by GraphLiveOptions) and the next frame carries
 // the whole trajectory anew, with the loop closures, as that solution places them. New loop
-// closures go out with the next frame either way.
+// closures go out with the next frame either way. While no page watches, frames carry the pose
+// only and the map is not kept: a page that connects gets it rebuilt.
 class GraphLivePublisher {
  public:
   using Clock = std::function<double()>;  // seconds, monotonic; empty: std::chrono::steady_clock
