@@ -344,9 +344,12 @@ TEST(LiveDeviceCli, NavigateInRealTimeEndsOnSigintWithItsOutputs) {
   EXPECT_GE(received, 50u);
   EXPECT_GT(processed, 0u);
   EXPECT_LE(processed + m.at("live_scans_dropped").get<std::size_t>(), received);
-  // One pose per control cycle, and the first reading's.
-  EXPECT_EQ(read_tum(out / "trajectory.tum").size(), m.at("cycles").get<std::size_t>() + 1);
-  EXPECT_EQ(read_tum(out / "truth.tum").size(), m.at("cycles").get<std::size_t>() + 1);
+  // One pose per reading localized: the first, one per control cycle, and the readings a slow
+  // cycle left waiting (caught up before the next command; how many depends on the machine).
+  const std::size_t poses = read_tum(out / "trajectory.tum").size();
+  EXPECT_EQ(read_tum(out / "truth.tum").size(), poses);
+  EXPECT_GE(poses, m.at("cycles").get<std::size_t>() + 1);
+  EXPECT_LE(poses, processed);
   EXPECT_TRUE(std::filesystem::exists(out / "navigation.png"));
   EXPECT_NE(navigate.error_output().find("connected"), std::string::npos);
 }
