@@ -3,7 +3,6 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 
 namespace laserslam::cli {
@@ -64,10 +63,6 @@ CLI::App& experiment_command(CLI::App& app) {
   return *experiment;
 }
 
-double monotonic_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 long peak_rss_kib() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -78,7 +73,7 @@ ProgressReporter::ProgressReporter(std::string label, std::string unit, bool ena
     : label_(std::move(label)),
       unit_(std::move(unit)),
       enabled_(enabled && isatty(STDERR_FILENO) != 0),
-      start_s_(monotonic_seconds()) {}
+      start_s_(steady_seconds()) {}
 
 ProgressReporter::~ProgressReporter() { finish(); }
 
@@ -88,7 +83,7 @@ ProgressCallback ProgressReporter::callback() {
 }
 
 void ProgressReporter::draw(const ProgressUpdate& update) {
-  const double now = monotonic_seconds();
+  const double now = steady_seconds();
   if (last_draw_s_ >= 0.0 && now - last_draw_s_ < 0.1) return;
   last_draw_s_ = now;
   const double elapsed = now - start_s_;

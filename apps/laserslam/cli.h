@@ -7,6 +7,7 @@
 
 #include "laserslam/common/error.h"
 #include "laserslam/common/progress.h"
+#include "laserslam/common/stopwatch.h"
 #include "laserslam/io/log_source.h"
 #include "laserslam/io/options_yaml.h"
 
@@ -100,7 +101,6 @@ class ProgressReporter {
 // ...): created by the first command that needs it, found by the others.
 CLI::App& experiment_command(CLI::App& app);
 
-double monotonic_seconds();
 long peak_rss_kib();
 
 }  // namespace laserslam::cli

@@ -57,12 +57,12 @@ void LiveConsole::clear_line() {
 }
 
 bool LiveConsole::status_due() const {
-  return progress_ && (last_status_s_ < 0.0 || monotonic_seconds() - last_status_s_ >= 0.2);
+  return progress_ && (last_status_s_ < 0.0 || steady_seconds() - last_status_s_ >= 0.2);
 }
 
 void LiveConsole::status(const std::string& text) {
   if (!status_due()) return;
-  last_status_s_ = monotonic_seconds();
+  last_status_s_ = steady_seconds();
   clear_line();
   std::fputs(("\r" + text).c_str(), stderr);
   drawn_ = true;
@@ -76,7 +76,7 @@ void LiveConsole::event(const DeviceEvent& event) {
       if (c < '0' || c > '9') key += c;
     }
     Repeats& repeats = warnings_[key];
-    const double now = monotonic_seconds();
+    const double now = steady_seconds();
     if (repeats.last_s >= 0.0 && now - repeats.last_s < 1.0) {
       ++repeats.suppressed;
       return;

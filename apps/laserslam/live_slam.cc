@@ -39,14 +39,14 @@ LiveDevice::LiveDevice(const LiveArguments& arguments, bool quiet, const DeviceO
   source_ = std::make_unique<DeviceSource>(
       open_device(uri, options_), options_.reconnect,
       [this](const DeviceEvent& e) { console_.event(e); }, stop_);
-  start_s_ = monotonic_seconds();
+  start_s_ = steady_seconds();
   if (arguments.duration_s > 0.0) source_->set_end_time(start_s_ + arguments.duration_s);
 }
 
 void LiveDevice::status(const std::string& what, const LiveSlamProgress& p) {
   if (!console_.status_due()) return;
   const auto [map_width_m, map_height_m] = map_size_m(p);
-  const double elapsed = monotonic_seconds() - start_s_;
+  const double elapsed = steady_seconds() - start_s_;
   char text[240];
   std::snprintf(text, sizeof(text),
                 "%s %s: %zu scans, %.1f scans/s, %zu dropped, map %.0f x %.0f m", what.c_str(),

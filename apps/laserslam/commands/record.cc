@@ -111,7 +111,7 @@ void run_record(const RecordArguments& arguments) {
         console.event(e);
       },
       &stop);
-  const double start = monotonic_seconds();
+  const double start = steady_seconds();
   if (arguments.duration_s > 0.0) source.set_end_time(start + arguments.duration_s);
   std::size_t scans = 0;
   double last_scan_s = -1e300;
@@ -124,14 +124,14 @@ void run_record(const RecordArguments& arguments) {
     }
     log.append(*measurement);
     ++scans;
-    show_progress(console, arguments.sensor, scans, monotonic_seconds() - start,
+    show_progress(console, arguments.sensor, scans, steady_seconds() - start,
                   source.statistics().lost_links);
   }
   source.close();
   if (scans == 0) {
     log.close();
     console.finish();
-    fail_without_scans(arguments, source, last_problem, monotonic_seconds() - start);
+    fail_without_scans(arguments, source, last_problem, steady_seconds() - start);
   }
   const std::size_t imu_samples = imu ? finish_imu(*imu, last_scan_s, arguments, log, console) : 0;
   log.close();

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "laserslam/common/stopwatch.h"
 #include "laserslam/devices/byte_stream.h"
 
 namespace laserslam {
@@ -66,8 +67,6 @@ class TelegramReader {
   double last_frame_time_s_ = 0.0;
 };
 
-// Seconds of the steady clock (for latency and timeouts; not a time stamp).
-double steady_seconds();
 // Seconds since the UNIX epoch (the host clock scans are stamped with).
 double host_seconds();
 

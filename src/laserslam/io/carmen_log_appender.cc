@@ -4,21 +4,13 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <chrono>
 #include <cstring>
 
 #include "laserslam/common/error.h"
+#include "laserslam/common/stopwatch.h"
 #include "laserslam/io/carmen_writer.h"
 
 namespace laserslam {
-namespace {
-
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace
-
 CarmenLogAppender::CarmenLogAppender(std::filesystem::path path, double flush_interval_s,
                                      double flaser_range_max_m)
     : path_(std::move(path)),
@@ -27,7 +19,7 @@ CarmenLogAppender::CarmenLogAppender(std::filesystem::path path, double flush_in
   fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw OutputError(path_.string(), std::strerror(errno));
   buffer_ = carmen_header();
-  last_flush_s_ = now_s();
+  last_flush_s_ = steady_seconds();
   flush();
 }
 
@@ -53,7 +45,7 @@ void CarmenLogAppender::comment(const std::string& text) {
 }
 
 void CarmenLogAppender::flush_if_due() {
-  if (now_s() - last_flush_s_ >= flush_interval_s_) flush();
+  if (steady_seconds() - last_flush_s_ >= flush_interval_s_) flush();
 }
 
 void CarmenLogAppender::flush() {
@@ -66,7 +58,7 @@ void CarmenLogAppender::flush() {
     written += static_cast<std::size_t>(count);
   }
   buffer_.clear();
-  last_flush_s_ = now_s();
+  last_flush_s_ = steady_seconds();
 }
 
 void CarmenLogAppender::close() {

@@ -1,18 +1,14 @@
 #include "laserslam/io/mcap_log_appender.h"
 
 #include <cerrno>
-#include <chrono>
 #include <cstring>
 
 #include "laserslam/common/error.h"
+#include "laserslam/common/stopwatch.h"
 #include "laserslam/io/carmen_log_appender.h"
 
 namespace laserslam {
 namespace {
-
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 std::ofstream open_for_writing(const std::filesystem::path& path) {
   std::ofstream file(path, std::ios::binary | std::ios::trunc);
@@ -29,7 +25,7 @@ McapLogAppender::McapLogAppender(std::filesystem::path path, double flush_interv
       file_(open_for_writing(path_)),
       writer_(file_),
       ros_(writer_),
-      last_flush_s_(now_s()) {
+      last_flush_s_(steady_seconds()) {
   writer_.flush();  // the header is on disk: a valid (empty) log from the start
 }
 
@@ -43,13 +39,13 @@ McapLogAppender::~McapLogAppender() {
 
 void McapLogAppender::append(const Measurement& measurement) {
   ros_.write(measurement);
-  if (now_s() - last_flush_s_ >= flush_interval_s_) flush();
+  if (steady_seconds() - last_flush_s_ >= flush_interval_s_) flush();
 }
 
 void McapLogAppender::flush() {
   if (closed_) return;
   writer_.flush();
-  last_flush_s_ = now_s();
+  last_flush_s_ = steady_seconds();
   if (!file_) throw OutputError(path_.string(), "write failed");
 }
 

@@ -1,9 +1,9 @@
 #include "laserslam/pipelines/outputs/live_frames.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
+#include "laserslam/common/stopwatch.h"
 #include "laserslam/pipelines/outputs/loop_closure_mark.h"
 #include "laserslam/pipelines/outputs/run_report.h"
 
@@ -50,7 +50,7 @@ GraphLivePublisher::GraphLivePublisher(GraphLiveOptions options, Clock clock)
 
 double GraphLivePublisher::now_s() const {
   if (clock_) return clock_();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  return steady_seconds();
 }
 
 void GraphLivePublisher::rebuild(const GraphSlam& graph) {
