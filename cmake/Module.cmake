@@ -20,6 +20,20 @@ function(laserslam_module path)
 endfunction()
 
 # laserslam_tests(NAME DEPS ...) builds tests/NAME/*.cc into one GoogleTest executable.
+# The headers nearly every test file parses (GoogleTest, Eigen, the standard library), compiled
+# once per test executable instead of once per file: they were about 3 s of every test file's
+# compile, twice per CI run (Release and sanitizer trees). Tests only: the library and the CLI
+# build without, so that a file's missing #include still fails there.
+option(LASERSLAM_PRECOMPILE_TEST_HEADERS "Precompile the headers every test file parses" ON)
+function(laserslam_test_headers target)
+  if(NOT LASERSLAM_PRECOMPILE_TEST_HEADERS)
+    return()
+  endif()
+  target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry>
+                            <algorithm> <cmath> <filesystem> <map> <memory> <optional> <string>
+                            <vector>)
+endfunction()
+
 function(laserslam_tests name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cc")
@@ -29,5 +43,6 @@ function(laserslam_tests name)
   add_executable(${name}_tests ${sources})
   target_link_libraries(${name}_tests PRIVATE ${ARG_DEPS} laserslam_test_support GTest::gtest_main
                                               GTest::gmock laserslam_flags)
+  laserslam_test_headers(${name}_tests)
   gtest_discover_tests(${name}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()

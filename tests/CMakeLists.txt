@@ -8,6 +8,7 @@ add_library(laserslam_test_support STATIC support/test_support.cc support/synthe
                                           support/synthetic_scene.cc support/bag_writer.cc
                                           support/run_mcap_reader.cc)
 target_include_directories(laserslam_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+laserslam_test_headers(laserslam_test_support)
 target_link_libraries(laserslam_test_support PUBLIC laserslam GTest::gtest PRIVATE laserslam_flags)
 target_compile_definitions(laserslam_test_support PRIVATE
   LASERSLAM_DATASETS_DIR="${LASERSLAM_DATASETS_DIR}"

@@ -93,6 +93,52 @@ TEST(BranchAndBoundSearch, ReturnsTheBestPoseOfTheLatticeLikeAnExhaustiveSearch)
   EXPECT_TRUE(pruned->pose.is_approx(exhaustive->pose, 1e-9)) << pruned->pose << exhaustive->pose;
 }
 
+// A rival search (the best pose away from a match already found) drops whole subtrees inside the
+// excluded region: it must still return what scoring every leaf would.
+TEST(BranchAndBoundSearch, ExcludingTheMatchGivesTheBestPoseOutsideItLikeAnExhaustiveSearch) {
+  const MatchableMap map = office_map();
+  const PrecomputationStack deep = stack_of(map, 6);
+  const PrecomputationStack flat = stack_of(map, 1);
+  const Pose2 truth(3.2, 1.1, 0.05);
+  const Pose2 guess = truth * Pose2(0.4, 0.3, 0.1);
+  const auto points = scan_at(truth);
+  BranchAndBoundOptions rival = with_min_score(0.0);
+  rival.excluded_pose = branch_and_bound_search(deep, points, guess, {0.6, 0.15}, rival)->pose;
+  rival.excluded_radius_m = 0.3;
+  rival.excluded_radius_rad = 0.05;
+  const auto pruned = branch_and_bound_search(deep, points, guess, {0.6, 0.15}, rival);
+  const auto exhaustive = branch_and_bound_search(flat, points, guess, {0.6, 0.15}, rival);
+  ASSERT_TRUE(pruned && exhaustive);
+  EXPECT_DOUBLE_EQ(pruned->score, exhaustive->score);
+  EXPECT_TRUE(pruned->pose.is_approx(exhaustive->pose, 1e-9)) << pruned->pose << exhaustive->pose;
+  const bool outside =
+      (pruned->pose.translation() - rival.excluded_pose->translation()).norm() > 0.3 ||
+      std::abs(normalize_angle(pruned->pose.theta() - rival.excluded_pose->theta())) > 0.05;
+  EXPECT_TRUE(outside) << pruned->pose << " in the excluded region of " << *rival.excluded_pose;
+}
+
+// Asked only whether some pose clears the bar, the search answers as the full one does: a pose
+// above min_score when the best is, none when the best is not.
+TEST(BranchAndBoundSearch, AnyPoseAboveTheBarIsFoundExactlyWhenTheBestClearsIt) {
+  const MatchableMap map = office_map();
+  const PrecomputationStack stack = stack_of(map, 7);
+  const Pose2 truth(4.3, 1.2, 0.2);
+  const Pose2 guess = truth * Pose2(0.5, -0.4, -0.1);
+  const auto points = scan_at(truth);
+  const SearchWindow window{1.0, 0.3};
+  const double best =
+      branch_and_bound_search(stack, points, guess, window, with_min_score(0.0))->score;
+  for (const double bar : {best - 0.2, best - 0.01, best + 0.01}) {
+    BranchAndBoundOptions any = with_min_score(bar);
+    any.any_above_min_score = true;
+    const auto found = branch_and_bound_search(stack, points, guess, window, any);
+    EXPECT_EQ(found.has_value(), bar < best) << bar;
+    if (found) {
+      EXPECT_GT(found->score, bar);
+    }
+  }
+}
+
 TEST(BranchAndBoundSearch, FindsNothingWhereTheScanDoesNotFit) {
   const MatchableMap map = office_map();
   const PrecomputationStack stack = stack_of(map, 7);

@@ -69,7 +69,7 @@ TemporaryDirectory::~TemporaryDirectory() {
 CommandResult run_cli(const std::vector<std::string>& arguments) {
   const TemporaryDirectory capture;
   std::string command = shell_quote(LASERSLAM_CLI_PATH);
-  for (const auto& argument : arguments) command += " " + shell_quote(argument);
+  for (const auto& argument : arguments) command.append(" ").append(shell_quote(argument));
   command += " >" + shell_quote((capture / "out").string()) + " 2>" +
              shell_quote((capture / "err").string()) + " </dev/null";
   const int status = std::system(command.c_str());

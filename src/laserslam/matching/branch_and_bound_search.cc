@@ -146,7 +146,7 @@ class Search {
   void descend(std::span<Candidate> candidates) {
     sort_by_score(candidates);
     for (const Candidate& candidate : candidates) {
-      if (candidate.score <= best_score_) return;
+      if (candidate.score <= best_score_ || found_enough()) return;
       if (candidate.level == 0) {
         if (excluded(candidate)) continue;
         best_ = candidate;
@@ -167,6 +167,7 @@ class Search {
           const int dx = candidate.dx + ox;
           const int dy = candidate.dy + oy;
           if (dx > window_cells_ || dy > window_cells_) continue;
+          if (all_excluded(candidate.angle, dx, dy, level)) continue;
           children[count] = scored(candidate.angle, dx, dy, level, parent,
                                    &sums_[static_cast<std::size_t>(level)][count]);
           children[count].slot = static_cast<int>(count);
@@ -191,16 +192,37 @@ class Search {
     return candidates;
   }
 
+  bool found_enough() const { return options_.any_above_min_score && best_.has_value(); }
+
   bool excluded(const Candidate& leaf) const {
+    return all_excluded(leaf.angle, leaf.dx, leaf.dy, 0);
+  }
+
+  // Whether every offset of a node is an excluded pose. The excluded region is a disk (convex),
+  // so a node's square of offsets lies in it when its four corners do. Such a node holds no
+  // candidate: skipping it, instead of descending to its leaves to drop them one by one, changes
+  // nothing but the time (a rival search otherwise enumerates the thousands of poses around the
+  // match it excludes, whose bounds are all high).
+  bool all_excluded(int angle, int dx, int dy, int level) const {
     if (!options_.excluded_pose) return false;
+    const double theta = scans_.angles[static_cast<std::size_t>(angle)].angle_rad;
+    if (std::abs(normalize_angle(theta - options_.excluded_pose->theta())) >
+        options_.excluded_radius_rad) {
+      return false;
+    }
+    const int last = (1 << level) - 1;
     const double resolution = stack_.resolution_m();
-    const Eigen::Vector2d position(initial_.x() + leaf.dx * resolution,
-                                   initial_.y() + leaf.dy * resolution);
-    const double theta = scans_.angles[static_cast<std::size_t>(leaf.angle)].angle_rad;
-    return (position - options_.excluded_pose->translation()).norm() <=
-               options_.excluded_radius_m &&
-           std::abs(normalize_angle(theta - options_.excluded_pose->theta())) <=
-               options_.excluded_radius_rad;
+    for (const int cx : {dx, std::min(dx + last, window_cells_)}) {
+      for (const int cy : {dy, std::min(dy + last, window_cells_)}) {
+        const Eigen::Vector2d position(initial_.x() + cx * resolution,
+                                       initial_.y() + cy * resolution);
+        if ((position - options_.excluded_pose->translation()).norm() >
+            options_.excluded_radius_m) {
+          return false;
+        }
+      }
+    }
+    return true;
   }
 
   // The bound of a node: the best score any of its offsets can reach, less the least penalty.

@@ -85,6 +85,9 @@ struct BranchAndBoundOptions {
   std::optional<Pose2> excluded_pose;
   double excluded_radius_m = 0.0;
   double excluded_radius_rad = 0.0;
+  // Stop at the first pose that scores above min_score: whether one exists, not which is best
+  // (a rival search asks no more).
+  bool any_above_min_score = false;
 };
 
 // The points rotated to every angle step of a search and discretised to the cells of a stack

@@ -28,22 +28,43 @@ std::optional<Eigen::Vector2d> neighbourhood_normal(
   return Eigen::Vector2d(solver.eigenvectors().col(0));
 }
 
+// The neighbourhood of point i in order of distance (ties by index): the points within
+// `radius`, or the kNeighbours nearest within `max_radius` where fewer lie that near. A fine
+// index finds the first (a dense cloud has hundreds of points within max_radius of each, and
+// gathering and sorting them all was most of a lawn run); the coarse one only the sparse rest.
+std::size_t nearest_neighbourhood(const std::vector<Eigen::Vector2d>& points, std::size_t i,
+                                  const PointIndex& fine, double radius, const PointIndex& coarse,
+                                  double max_radius,
+                                  std::vector<std::pair<double, std::size_t>>& near) {
+  constexpr std::size_t kNeighbours = 8;
+  near.clear();
+  const auto gather = [&](const PointIndex& index, double within) {
+    index.for_neighbours(points[i], [&](std::size_t j) {
+      const double d2 = (points[j] - points[i]).squaredNorm();
+      if (d2 <= within * within) near.emplace_back(d2, j);
+    });
+  };
+  gather(fine, radius);
+  if (near.size() >= kNeighbours) {
+    std::sort(near.begin(), near.end());
+    return near.size();
+  }
+  near.clear();
+  gather(coarse, max_radius);
+  const std::size_t used = std::min(kNeighbours, near.size());
+  std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(used), near.end());
+  return used;
+}
+
 std::vector<Eigen::Vector2d> oriented_normals(const SensedPoints& set, double radius,
                                               double max_radius) {
-  constexpr std::size_t kNeighbours = 8;
-  const PointIndex index(set.points, max_radius);
+  const PointIndex fine(set.points, radius);
+  const PointIndex coarse(set.points, max_radius);
   std::vector<Eigen::Vector2d> normals(set.points.size(), Eigen::Vector2d::Zero());
   std::vector<std::pair<double, std::size_t>> near;
   for (std::size_t i = 0; i < set.points.size(); ++i) {
-    near.clear();
-    index.for_neighbours(set.points[i], [&](std::size_t j) {
-      const double d2 = (set.points[j] - set.points[i]).squaredNorm();
-      if (d2 <= max_radius * max_radius) near.emplace_back(d2, j);
-    });
-    std::sort(near.begin(), near.end());
-    std::size_t used = 0;
-    while (used < near.size() && near[used].first <= radius * radius) ++used;
-    if (used < kNeighbours) used = std::min(kNeighbours, near.size());
+    const std::size_t used =
+        nearest_neighbourhood(set.points, i, fine, radius, coarse, max_radius, near);
     if (used < 5) continue;
     const std::optional<Eigen::Vector2d> normal = neighbourhood_normal(set.points, near, used);
     if (!normal) continue;

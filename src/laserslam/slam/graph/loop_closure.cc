@@ -86,6 +86,14 @@ std::optional<LoopClosureMatch> match_in_submap(const std::vector<Eigen::Vector2
   const DiscreteScans scans = discretize_scans(stack, points, local_guess, window);
   const std::optional<BranchAndBoundMatch> found = branch_and_bound_search(stack, scans, search);
   if (!found) return std::nullopt;
+  const ScanMatch refined = matcher.match(submap.field(), points, found->pose, SearchWindow{});
+  if (!refined.valid) return std::nullopt;
+  const ObservedScore observed = observed_score(submap, points, refined.pose, matcher);
+  if (observed.overlap < options.min_overlap || observed.score < options.min_match_score) {
+    return std::nullopt;
+  }
+  // The rival search last: it costs most (a lower bar than the match's, so more of the tree
+  // stays), and a match the cheaper checks drop needs none.
   if (options.ambiguity_ratio < 1.0) {
     BranchAndBoundOptions rival;
     rival.min_score =
@@ -93,13 +101,8 @@ std::optional<LoopClosureMatch> match_in_submap(const std::vector<Eigen::Vector2
     rival.excluded_pose = found->pose;
     rival.excluded_radius_m = options.ambiguity_radius_m;
     rival.excluded_radius_rad = options.ambiguity_radius_rad;
+    rival.any_above_min_score = true;
     if (branch_and_bound_search(stack, scans, rival)) return std::nullopt;
-  }
-  const ScanMatch refined = matcher.match(submap.field(), points, found->pose, SearchWindow{});
-  if (!refined.valid) return std::nullopt;
-  const ObservedScore observed = observed_score(submap, points, refined.pose, matcher);
-  if (observed.overlap < options.min_overlap || observed.score < options.min_match_score) {
-    return std::nullopt;
   }
   LoopClosureMatch match;
   match.submap = submap.id();
