@@ -29,6 +29,12 @@ function(laserslam_test_headers target)
   if(NOT LASERSLAM_PRECOMPILE_TEST_HEADERS)
     return()
   endif()
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    # With the headers precompiled GCC 12 inlines std::string's operator+ differently and gives
+    # false -Wstringop-overflow errors inside char_traits (the family of GCC bug 105329, fixed
+    # in GCC 13; -Wno-restrict in Warnings.cmake is the same bug's other face).
+    target_compile_options(${target} PRIVATE -Wno-stringop-overflow)
+  endif()
   target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry>
                             <algorithm> <cmath> <filesystem> <map> <memory> <optional> <string>
                             <vector>)
