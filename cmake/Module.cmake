@@ -30,10 +30,12 @@ function(laserslam_test_headers target)
     return()
   endif()
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    # With the headers precompiled GCC 12 inlines std::string's operator+ differently and gives
-    # false -Wstringop-overflow errors inside char_traits (the family of GCC bug 105329, fixed
-    # in GCC 13; -Wno-restrict in Warnings.cmake is the same bug's other face).
-    target_compile_options(${target} PRIVATE -Wno-stringop-overflow)
+    # With the headers precompiled GCC 12 reports its middle-end warnings inside the standard
+    # headers (char_traits' memcpy, inlined from std::string's operator+), which it keeps quiet
+    # as system-header code otherwise: false -Wstringop-overflow and -Warray-bounds errors (the
+    # family of GCC bug 105329, fixed in GCC 13; -Wno-restrict in Warnings.cmake is the same
+    # bug's other face). The library and the CLI, built without, keep both warnings.
+    target_compile_options(${target} PRIVATE -Wno-stringop-overflow -Wno-array-bounds)
   endif()
   target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry>
                             <algorithm> <cmath> <filesystem> <map> <memory> <optional> <string>
