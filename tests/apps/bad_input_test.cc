@@ -153,7 +153,9 @@ const std::vector<BadInputCase>& cases() {
          args.insert(args.end(), {"--config", (d / "c.yaml").string()});
          return args;
        },
-       3, "laserslam: error: {dir}/c.yaml:3: mapper.grid.resolutoin_m: unknown option\n"},
+       3,
+       "laserslam: error: {dir}/c.yaml:3: mapper.grid.resolutoin_m: unknown option (did you "
+       "mean 'mapper.grid.resolution_m'?)\n"},
       {"info_missing_file",
        [](const auto& d) {
          return std::vector<std::string>{"info", "--log", (d / "none.log").string()};

@@ -70,7 +70,19 @@ TEST(OptionsYaml, UnknownKeyNamesFileLineAndDottedKey) {
     load_options_file(path, options);
     FAIL();
   } catch (const InputError& error) {
-    EXPECT_EQ(std::string(error.what()), path.string() + ":3: inner.size_mm: unknown option");
+    EXPECT_EQ(std::string(error.what()),
+              path.string() + ":3: inner.size_mm: unknown option (did you mean 'inner.size_m'?)");
+  }
+}
+
+TEST(OptionsYaml, UnknownOverrideSuggestsTheKeyItWasMovedTo) {
+  Outer options;
+  try {
+    set_option(options, "count=4");  // count lives in inner
+    FAIL();
+  } catch (const ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("did you mean 'inner.count'?"), std::string::npos)
+        << error.what();
   }
 }
 

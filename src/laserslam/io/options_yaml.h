@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "laserslam/common/error.h"
+#include "laserslam/io/option_suggestion.h"
 #include "laserslam/io/yaml_file.h"
 
 namespace laserslam {
@@ -57,9 +58,32 @@ inline std::size_t line_of(const YAML::Node& node) {
   return node.Mark().line >= 0 ? static_cast<std::size_t>(node.Mark().line + 1) : 0;
 }
 
+// Every dotted key of an options struct (nested structs' fields as parent.child), in visit order.
+template <typename Options>
+void collect_keys(Options& options, const std::string& prefix, std::vector<std::string>& keys) {
+  auto collector = [&](std::string_view name, auto& field) {
+    using Field = std::decay_t<decltype(field)>;
+    const std::string key = prefix.empty() ? std::string(name) : prefix + "." + std::string(name);
+    if constexpr (Visitable<Field>) {
+      collect_keys(field, key, keys);
+    } else {
+      keys.push_back(key);
+    }
+  };
+  options.visit(collector);
+}
+
+template <typename Options>
+std::vector<std::string> all_keys(Options options) {
+  std::vector<std::string> keys;
+  collect_keys(options, "", keys);
+  return keys;
+}
+
 // Where a value comes from, for error messages: a file (line known) or the command line.
 struct Origin {
-  std::string file;  // empty: the command line
+  std::string file;                     // empty: the command line
+  std::vector<std::string> known_keys;  // every key of the root struct, for "did you mean"
   [[noreturn]] void fail(const YAML::Node& node, const std::string& key,
                          const std::string& message) const {
     if (file.empty()) throw ConfigError(key, message);
@@ -92,7 +116,8 @@ void read_struct(const YAML::Node& node, Options& options, const std::string& pr
     }
     const auto name = entry.first.Scalar();
     if (collector.names.count(name) == 0) {
-      origin.fail(entry.first, prefix.empty() ? name : prefix + "." + name, "unknown option");
+      const std::string key = prefix.empty() ? name : prefix + "." + name;
+      origin.fail(entry.first, key, unknown_option_message(key, origin.known_keys));
     }
   }
   auto reader = [&](std::string_view name, auto& field) {
@@ -201,7 +226,8 @@ bool set_path(Options& options, std::string_view path, const YAML::Node& node,
 // Reads the fields present in `node` (a map) into `options`; `file` names the source in errors.
 template <typename Options>
 void apply_options_yaml(const YAML::Node& node, Options& options, const std::string& file) {
-  options_detail::read_struct(node, options, "", options_detail::Origin{file});
+  options_detail::read_struct(node, options, "",
+                              options_detail::Origin{file, options_detail::all_keys(options)});
 }
 
 // Loads a YAML file into `options` (fields absent from the file keep their values). When
@@ -234,7 +260,7 @@ void set_option(Options& options, std::string_view assignment) {
     throw ConfigError(key, "cannot parse value '" + value + "'");
   }
   if (!options_detail::set_path(options, key, node, key)) {
-    throw ConfigError(key, "unknown option");
+    throw ConfigError(key, unknown_option_message(key, options_detail::all_keys(options)));
   }
 }
 
