@@ -11,12 +11,19 @@ void report(const ProgressCallback& progress, std::size_t scans, const Measureme
 }
 
 // The filter's path (one pose per scan, in order) through the graph back end: the log is read
-// again and its scans become nodes where the path moved far enough.
+// again and the front end matches every scan against its submaps, the filter's path standing
+// for the odometry; the scans that moved far enough become nodes. The path is a prediction, not
+// a set of constraints: taken as they were (until stop 22) a filter's jumps (a particle snapping
+// onto a misaligned part of its own map) stayed in the graph, which then closed no loop of a
+// one-particle filter on CSAIL or Intel raw (relation errors 1.91 and 0.40 m; now 0.037, 0.022).
 void run_back_end_behind_filter(const SourceOpener& open, const SlamEstimatorSetup& setup,
                                 SlamEstimate& estimate) {
   const ScanMapOptions map = scan_map_options(*setup.slam);
-  LocalSlam front_end(*setup.local_slam, map, setup.slam->motion_source);
-  if (setup.start.grid) front_end.resume({Pose2(), std::nullopt, &*setup.start.grid});
+  LocalSlam front_end(*setup.local_slam, map, MotionSource::kOdometry);
+  if (setup.start.grid && !estimate.front_end.empty()) {
+    const Pose2& first = estimate.front_end.front().pose;
+    front_end.resume({first, first, &*setup.start.grid});
+  }
   estimate.graph = std::make_unique<GraphSlam>(*setup.back_end, map);
   const auto source = open();
   ScanStream stream(*source, estimate.laser, setup.slam->motion_source == MotionSource::kOdometry);
@@ -27,8 +34,7 @@ void run_back_end_behind_filter(const SourceOpener& open, const SlamEstimatorSet
         item->scan->timestamp_s != estimate.front_end[index].timestamp_s) {
       throw InputError(source->name(), 0, estimate.laser, "log changed while it was being mapped");
     }
-    LocalScan local =
-        front_end.add_scan_at(*item->scan, estimate.front_end[index].pose, item->odometry);
+    LocalScan local = front_end.add_scan(*item->scan, estimate.front_end[index].pose);
     if (local.node) estimate.graph->add_node(std::move(*local.node));
     scans.add(item->scan->timestamp_s, local, estimate.graph->node_count());
     ++index;

@@ -79,5 +79,29 @@ TEST(LocalSlam, TracksTheOfficeLoopWithinACellPerTenMetres) {
   EXPECT_LT(front_end.nodes(), log.scans.size() / 1.5) << "nodes only every 0.4 m or 0.2 rad";
 }
 
+// Behind the particle filter the front end takes the filter's path for its odometry. A filter
+// that snaps onto a misaligned part of its own map turns its path in one step (0.6 rad on noisy
+// ACES); the front end's match against its own submap takes the turn out, where keeping the
+// filter's poses (the back end until stop 22) kept it.
+TEST(LocalSlam, AnEstimatorsPathTakenForOdometryLosesTheJumpItMade) {
+  DriveOptions drive;
+  drive.step_m = 0.2;
+  drive.rotation_step_rad = 0.1;
+  SyntheticLog log = testing::office_loop_log(drive, 0.0);
+  log.scans.resize(80);
+  log.truth.resize(80);
+  const Pose2 jump(0.0, 0.0, 0.3);
+  for (std::size_t i = 40; i < log.scans.size(); ++i) {
+    log.scans[i].odometry_pose =
+        log.truth[39].pose * jump * Pose2::between(log.truth[39].pose, log.truth[i].pose);
+  }
+  for (std::size_t i = 0; i < 40; ++i) log.scans[i].odometry_pose = log.truth[i].pose;
+  const Pose2 path =
+      Pose2::between(*log.scans.front().odometry_pose, *log.scans.back().odometry_pose);
+  const Pose2 truth = Pose2::between(log.truth.front().pose, log.truth.back().pose);
+  ASSERT_NEAR(std::abs(normalize_angle(path.theta() - truth.theta())), 0.3, 1e-9);
+  EXPECT_LT(final_heading_error_rad(log, LocalSlamOptions{}), 0.02);
+}
+
 }  // namespace
 }  // namespace laserslam

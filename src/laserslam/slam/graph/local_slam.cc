@@ -116,29 +116,6 @@ LocalScan LocalSlam::add_scan(const LaserScan& scan, const std::optional<Pose2>&
   return result;
 }
 
-LocalScan LocalSlam::add_scan_at(const LaserScan& scan, const Pose2& pose,
-                                 const std::optional<Pose2>& odometry) {
-  ++scans_;
-  LocalScan result;
-  result.local_pose = pose;
-  const Pose2 since_last = last_pose_ ? Pose2::between(*last_pose_, pose) : Pose2();
-  if (node_policy_.should_update(since_last, scan.timestamp_s)) {
-    std::vector<Eigen::Vector2d> points = scan_points(scan, map_.points);
-    Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
-    if (const Submap* submap = submaps_.matching_submap()) {
-      const ScanMatch match = matcher_.match(submap->field(), points, pose, SearchWindow{});
-      if (match.valid && match.score >= options_.min_match_score) {
-        information = match.constrained_information;
-        result.matched = true;
-        ++matched_scans_;
-      }
-    }
-    result.node = make_node(scan, odometry, pose, std::move(points), information);
-  }
-  last_pose_ = pose;
-  return result;
-}
-
 std::optional<LocalNode> LocalSlam::make_node(const LaserScan& scan,
                                               const std::optional<Pose2>& odometry,
                                               const Pose2& pose,

@@ -114,12 +114,9 @@ class LocalSlam {
   // (or at `start.pose`), and the first submap holds the earlier map. Call before any scan.
   void resume(const LocalStart& start);
 
+  // `odometry` may be another estimator's path (the particle filter's, behind which the graph
+  // back end runs, with MotionSource::kOdometry): its motion is then the prediction.
   LocalScan add_scan(const LaserScan& scan, const std::optional<Pose2>& odometry);
-  // A scan whose pose another estimator found (the particle filter's path, behind which the
-  // graph back end runs): it is not moved, only made a node when it moved far enough, with the
-  // information of its match against the matching submap.
-  LocalScan add_scan_at(const LaserScan& scan, const Pose2& pose,
-                        const std::optional<Pose2>& odometry);
 
   std::size_t nodes() const { return nodes_; }
   std::size_t matched_scans() const { return matched_scans_; }
