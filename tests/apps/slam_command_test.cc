@@ -168,6 +168,32 @@ TEST(SlamCommand, MapsARealLogSegmentFarBetterThanItsOdometry) {
   EXPECT_LT(in_map.number("relation_translation_error_mean_m"), 0.049);
 }
 
+// --resume with the particle filter: the back end behind it starts from the resumed map as the
+// filter does (it crashed here until stop 22: the start was handed to the filter first).
+TEST(SlamCommand, ResumesAFilterRunKeepingItsMap) {
+  LASERSLAM_REQUIRE_DATASET(log, "csail/mit-csail.clf.gz");
+  LASERSLAM_REQUIRE_DATASET(relations, "csail/mit-csail.relations");
+  TemporaryDirectory dir;
+  write_segment(log, 0, kScans / 2, dir / "first.log", dir / "odometry_first.tum");
+  write_segment(log, kScans / 2, kScans, dir / "second.log", dir / "odometry_second.tum");
+  ASSERT_EQ(run_cli({"slam", "--method", "filter", "--particles", "4", "--log",
+                     (dir / "first.log").string(), "--out", (dir / "first").string(), "--quiet"})
+                .exit_code,
+            0);
+  const auto resumed = run_cli({"slam", "--method", "filter", "--particles", "4", "--log",
+                                (dir / "second.log").string(), "--resume", (dir / "first").string(),
+                                "--out", (dir / "resumed").string(), "--quiet"});
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.error;
+  const Metrics continued = evaluate(dir, dir / "resumed" / "trajectory.tum", relations, "eval_r");
+  EXPECT_GT(continued.number("relation_count"), 50.0);
+  EXPECT_LT(continued.number("relation_translation_error_mean_m"), 0.049);
+  const KnownCells known =
+      known_cells(read_map(dir / "first" / "map.yaml"), read_map(dir / "resumed" / "map.yaml"));
+  EXPECT_GT(known.in_first, 10000U);
+  EXPECT_GE(known.in_both, 99 * known.in_first / 100)
+      << "the resumed map keeps what only the first half saw";
+}
+
 TEST(SlamCommand, BadInputGivesOneLineErrors) {
   TemporaryDirectory dir;
   const auto missing = run_cli(

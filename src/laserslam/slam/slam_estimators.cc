@@ -17,12 +17,13 @@ void report(const ProgressCallback& progress, std::size_t scans, const Measureme
 // onto a misaligned part of its own map) stayed in the graph, which then closed no loop of a
 // one-particle filter on CSAIL or Intel raw (relation errors 1.91 and 0.40 m; now 0.037, 0.022).
 void run_back_end_behind_filter(const SourceOpener& open, const SlamEstimatorSetup& setup,
+                                const std::optional<OccupancyGrid>& resumed_grid,
                                 SlamEstimate& estimate) {
   const ScanMapOptions map = scan_map_options(*setup.slam);
   LocalSlam front_end(*setup.local_slam, map, MotionSource::kOdometry);
-  if (setup.start.grid && !estimate.front_end.empty()) {
+  if (resumed_grid && !estimate.front_end.empty()) {
     const Pose2& first = estimate.front_end.front().pose;
-    front_end.resume({first, first, &*setup.start.grid});
+    front_end.resume({first, first, &*resumed_grid});
   }
   estimate.graph = std::make_unique<GraphSlam>(*setup.back_end, map);
   const auto source = open();
@@ -53,6 +54,9 @@ ScanMapOptions scan_map_options(const RbpfOptions& slam) {
 
 SlamEstimate run_filter_estimate(const SourceOpener& open, SlamEstimatorSetup setup) {
   const bool with_odometry = setup.slam->motion_source == MotionSource::kOdometry;
+  // The back end starts from the resumed map too; the filter takes its own start (moved).
+  const std::optional<OccupancyGrid> resumed_grid =
+      setup.back_end_enabled ? setup.start.grid : std::nullopt;
   Rbpf filter(*setup.slam, std::move(setup.start));
   SlamEstimate estimate;
   {
@@ -80,7 +84,7 @@ SlamEstimate run_filter_estimate(const SourceOpener& open, SlamEstimatorSetup se
     estimate.map_scans.push_back(update.scan);
   }
   estimate.filter_map.emplace(filter.best().grid, filter.best().field);
-  if (setup.back_end_enabled) run_back_end_behind_filter(open, setup, estimate);
+  if (setup.back_end_enabled) run_back_end_behind_filter(open, setup, resumed_grid, estimate);
   return estimate;
 }
 
