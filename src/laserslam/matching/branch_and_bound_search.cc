@@ -201,8 +201,8 @@ class Search {
   // Whether every offset of a node is an excluded pose. The excluded region is a disk (convex),
   // so a node's square of offsets lies in it when its four corners do. Such a node holds no
   // candidate: skipping it, instead of descending to its leaves to drop them one by one, changes
-  // nothing but the time (a rival search otherwise enumerates the thousands of poses around the
-  // match it excludes, whose bounds are all high).
+  // nothing but the time. (Measured on raw ACES it saves little: a rival search costs most
+  // because its bar is lower than the match's, not because of the excluded poses.)
   bool all_excluded(int angle, int dx, int dy, int level) const {
     if (!options_.excluded_pose) return false;
     const double theta = scans_.angles[static_cast<std::size_t>(angle)].angle_rad;

@@ -32,6 +32,8 @@ std::optional<Eigen::Vector2d> neighbourhood_normal(
 // `radius`, or the kNeighbours nearest within `max_radius` where fewer lie that near. A fine
 // index finds the first (a dense cloud has hundreds of points within max_radius of each, and
 // gathering and sorting them all was most of a lawn run); the coarse one only the sparse rest.
+// Returns how many of `near` (a buffer reused across points, holding the sorted neighbourhood
+// first) the neighbourhood has.
 std::size_t nearest_neighbourhood(const std::vector<Eigen::Vector2d>& points, std::size_t i,
                                   const PointIndex& fine, double radius, const PointIndex& coarse,
                                   double max_radius,
